@@ -1,0 +1,67 @@
+// The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]`.
+#include <omp.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "run/run_scene.hpp"
+#include "scene/scene_config.hpp"
+#include "scene/scene_document.hpp"
+
+namespace {
+
+int default_threads() {
+  if (const char* env = std::getenv("OMP_NUM_THREADS"); env && std::atoi(env) > 0) return std::atoi(env);
+  return omp_get_num_procs();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphst: verification and benchmark suite for surface-tension SPH"};
+  app.require_subcommand(1);
+
+  CLI::App* run = app.add_subcommand("run", "run a scene and write its output folder");
+  std::string scene_path, out_dir;
+  std::vector<std::string> overrides;
+  int threads = default_threads();
+  bool overwrite = false;
+  run->add_option("scene", scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", out_dir, "output folder")->required();
+  run->add_option("--set", overrides, "override a scene key, value in TOML syntax (e.g. discretization.hdx=1.5)");
+  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--overwrite", overwrite, "replace the contents of a non-empty output folder");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    sphst::SceneDocument document = sphst::SceneDocument::load(scene_path);
+    for (const std::string& assignment : overrides) document.apply_override(assignment);
+    const sphst::SceneConfig scene = sphst::read_scene_config(document);
+    sphst::RunOptions options;
+    options.out_dir = out_dir;
+    options.threads = threads;
+    options.overwrite = overwrite;
+    options.terminal = isatty(fileno(stderr)) != 0;
+    const sphst::RunSummary summary = sphst::run_scene(scene, document, options);
+    if (summary.blow_up) {
+      std::cerr << "sphst: run blew up at step " << summary.blow_up->step << " (t = " << summary.blow_up->time
+                << "), particle " << summary.blow_up->particle << ": " << summary.blow_up->reason
+                << "; output up to the previous output step is intact in " << out_dir << "\n";
+      return 3;
+    }
+    std::cerr << "sphst: " << summary.steps << " steps, " << summary.particles << " particles, "
+              << summary.wall_seconds << " s; output in " << out_dir << "\n";
+    return 0;
+  } catch (const sphst::SceneError& e) {
+    std::cerr << "sphst: error in scene: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sphst: error: " << e.what() << "\n";
+    return 1;
+  }
+}

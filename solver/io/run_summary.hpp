@@ -1,0 +1,39 @@
+#pragma once
+// summary.json: what a run did, how fast, how it ended, and the provenance needed to trust
+// and reproduce it (commit, compiler and flags, threads, seeds, hash of the scene as run).
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphst {
+
+struct BlowUp {
+  Index step = 0;
+  Real time = 0;
+  Index particle = -1;  // original id
+  std::string reason;
+};
+
+struct RunSummary {
+  Index particles = 0;
+  Index steps = 0;
+  Real t_end = 0;  // simulated time reached
+  double wall_seconds = 0;
+  double particle_steps_per_second = 0;
+  std::optional<BlowUp> blow_up;  // status "blown_up" when set, else "ok"
+  int threads = 1;
+  std::vector<std::uint64_t> seeds;
+  std::string scene_file;
+  std::string scene_hash;
+  std::map<std::string, double> stage_seconds;  // wall time per stage of the step
+};
+
+// Writes DIR/summary.json atomically (with the build provenance of build_info.hpp).
+void write_run_summary(const std::filesystem::path& dir, const RunSummary& summary);
+
+}  // namespace sphst

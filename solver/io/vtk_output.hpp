@@ -1,0 +1,32 @@
+#pragma once
+// ParaView output: one VTK XML PolyData file (.vtp) per output step, written by VTK's XML
+// writer with every particle field as point data, and a particles.pvd collection listing
+// them with their times (rewritten whole after every file, so it is always valid XML).
+#include <filesystem>
+#include <vector>
+
+#include "particles/particles.hpp"
+
+namespace sphst {
+
+// Writes particles_NNNNNN.vtp (NNNNNN = step) into dir and returns its file name.
+template <int Dim>
+std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Index step, Real time,
+                                          const Particles<Dim>& particles);
+
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  // Adds a dataset and rewrites particles.pvd atomically.
+  void add(Real time, const std::filesystem::path& file_name);
+
+ private:
+  struct Entry {
+    Real time;
+    std::filesystem::path file;
+  };
+  std::filesystem::path dir_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace sphst

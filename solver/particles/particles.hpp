@@ -1,0 +1,63 @@
+#pragma once
+// Particle storage: structure of arrays, physically reordered by cell for locality.
+// Every per-particle array is listed once in for_each_array, so a reorder can never
+// forget one (the original id is kept in `id` for output).
+#include <cstdint>
+#include <span>
+#include <tuple>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphst {
+
+template <int Dim>
+struct Particles {
+  std::vector<Vec<Dim>> position;
+  std::vector<Vec<Dim>> velocity;
+  std::vector<Real> mass;
+  std::vector<Real> density;
+  std::vector<Real> pressure;
+  std::vector<Real> color;            // 0 on phase 0, 1 on phase 1 (two-phase scenes)
+  std::vector<std::int32_t> phase;    // index into the scene's [[phase]] list
+  std::vector<Index> id;              // original id (order of generation or of the CSV file)
+
+  // Particles [0, owned) are this process's; [owned, size()) will hold halo copies once
+  // domain decomposition exists. Every loop that updates state runs over owned particles.
+  Index owned = 0;
+
+  Index size() const { return static_cast<Index>(id.size()); }
+
+  template <class Fn>
+  void for_each_array(Fn&& fn) {
+    fn(position); fn(velocity); fn(mass); fn(density); fn(pressure); fn(color); fn(phase); fn(id);
+  }
+
+  void resize(Index n) {
+    for_each_array([n](auto& array) { array.resize(static_cast<std::size_t>(n)); });
+    owned = n;
+  }
+};
+
+// Reorders every array of `particles` so that new[i] = old[order[i]]. The scratch buffers
+// persist between calls, so a reorder in the time loop allocates nothing after the first.
+template <int Dim>
+class ParticleReorderer {
+ public:
+  void apply(Particles<Dim>& particles, std::span<const Index> order) {
+    particles.for_each_array([&](auto& array) { permute(array, order); });
+  }
+
+ private:
+  template <class T>
+  void permute(std::vector<T>& array, std::span<const Index> order) {
+    auto& scratch = std::get<std::vector<T>>(scratch_);
+    scratch.resize(array.size());
+    for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = array[static_cast<std::size_t>(order[i])];
+    array.swap(scratch);
+  }
+
+  std::tuple<std::vector<Vec<Dim>>, std::vector<Real>, std::vector<std::int32_t>, std::vector<Index>> scratch_;
+};
+
+}  // namespace sphst

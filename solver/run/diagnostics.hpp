@@ -1,0 +1,43 @@
+#pragma once
+// Global diagnostics of one step, reduced in storage order (a fixed order, so the result does
+// not depend on the thread count), and the first non-finite particle for blow-up detection.
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "particles/particles.hpp"
+
+namespace sphst {
+
+struct Diagnostics {
+  Real kinetic_energy = 0;        // sum 1/2 m |v|^2
+  std::array<Real, 3> momentum{};  // sum m v
+  Real angular_momentum_z = 0;    // sum m (x v_y - y v_x), about the origin
+  Real mass = 0;
+  Real max_speed = 0;
+  std::optional<Index> first_non_finite;  // original id of the first particle with a NaN/inf
+};
+
+template <int Dim>
+Diagnostics compute_diagnostics(const Particles<Dim>& p) {
+  Diagnostics d;
+  Index bad_slot = p.owned;
+  for (Index i = 0; i < p.owned; ++i) {
+    const auto s = static_cast<std::size_t>(i);
+    const Vec<Dim>& v = p.velocity[s];
+    const Vec<Dim>& x = p.position[s];
+    const Real m = p.mass[s];
+    const Real v2 = v.squaredNorm();
+    d.kinetic_energy += 0.5 * m * v2;
+    for (int k = 0; k < Dim; ++k) d.momentum[k] += m * v[k];
+    d.angular_momentum_z += m * (x[0] * v[1] - x[1] * v[0]);
+    d.mass += m;
+    d.max_speed = std::max(d.max_speed, std::sqrt(v2));
+    const bool finite = std::isfinite(v2) && x.allFinite() && std::isfinite(p.density[s]) && std::isfinite(p.pressure[s]);
+    if (!finite && (bad_slot == p.owned || p.id[s] < p.id[static_cast<std::size_t>(bad_slot)])) bad_slot = i;
+  }
+  if (bad_slot != p.owned) d.first_non_finite = p.id[static_cast<std::size_t>(bad_slot)];
+  return d;
+}
+
+}  // namespace sphst

@@ -1,0 +1,24 @@
+#pragma once
+// Runs a validated scene: builds the particles, steps them to t_end and writes the output
+// folder (particles_NNNNNN.vtp + particles.pvd, diagnostics.csv, summary.json, scene.toml).
+#include <filesystem>
+
+#include "io/run_summary.hpp"
+#include "scene/scene_config.hpp"
+#include "scene/scene_document.hpp"
+
+namespace sphst {
+
+struct RunOptions {
+  std::filesystem::path out_dir;
+  int threads = 1;                 // OpenMP threads for the step
+  bool overwrite = false;          // replace the contents of a non-empty out_dir
+  bool terminal = false;           // progress line rewritten in place
+  double progress_interval = 2.0;  // seconds between progress lines
+};
+
+// Everything that can be checked before output is checked before the folder is touched:
+// a SceneError (scene or particle file) leaves no output at all.
+RunSummary run_scene(const SceneConfig& scene, const SceneDocument& document, const RunOptions& options);
+
+}  // namespace sphst

@@ -1,0 +1,81 @@
+#pragma once
+// The validated contents of a scene file: what the solver reads once before a run.
+// Every key is documented in docs/scene_reference.md.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "kernels/kernel_type.hpp"
+#include "scene/scene_document.hpp"
+
+namespace sphst {
+
+// One [[phase]] table.
+struct PhaseConfig {
+  std::string name;
+  Real rho0 = 0;  // reference density (> 0)
+  Real c = 0;     // artificial sound speed (> 0)
+  Real mu = 0;    // dynamic viscosity (>= 0)
+};
+
+// One [[particles.region]] table: lattice points inside it take its phase (later regions win).
+struct RegionConfig {
+  enum class Shape { box, band, ball };  // "box"; "band"; "disc" (2D) or "sphere" (3D) -> ball
+  Shape shape = Shape::box;
+  int phase = 0;
+  std::array<Real, 3> min{}, max{};  // box: corners (unused components 0)
+  int axis = 0;                      // band: axis index 0..dim-1 ...
+  Real lower = 0, upper = 0;         // ... and its extent lower < coordinate < upper
+  std::array<Real, 3> center{};      // ball: centre ...
+  Real radius = 0;                   // ... and radius (> 0); inside means |x - centre| < radius
+};
+
+struct InitialVelocityConfig {
+  enum class Type { zero, random, file };
+  Type type = Type::zero;  // file: velocities from the particle CSV's u,v[,w] columns
+  Real speed = 0;          // random: magnitude of every particle's velocity (>= 0) ...
+  std::uint64_t seed = 0;  // ... random directions from this seed; the mean is then subtracted
+};
+
+struct SceneConfig {
+  std::filesystem::path file;  // the scene file as given on the command line
+  int dim = 2;                 // 2 or 3
+
+  // [domain]
+  std::array<Real, 3> domain_min{}, domain_max{};  // unused components 0
+  std::array<bool, 3> periodic{};                  // unused components false
+
+  // [discretization]
+  Real dx = 0;  // initial particle spacing (> 0)
+  KernelType kernel = KernelType::quintic;
+  Real hdx = 0;  // h / dx (> 0)
+
+  std::vector<PhaseConfig> phases;  // [[phase]], at least one
+
+  // [particles]: either a CSV file or a lattice fill of the domain with regions
+  std::optional<std::filesystem::path> particle_file;  // resolved against the scene's folder
+  int fill_phase = 0;                                  // lattice points in no region
+  std::vector<RegionConfig> regions;
+
+  InitialVelocityConfig initial_velocity;  // [initial] velocity
+
+  // [time]
+  Real t_end = 0;          // > 0
+  std::optional<Real> dt;  // nullopt: "auto"
+
+  // [output]
+  int output_every = 0;       // steps between particle files (> 0)
+  int diagnostics_every = 1;  // steps between diagnostics rows (> 0)
+
+  Real h() const { return hdx * dx; }
+};
+
+// Reads and validates every key; throws SceneError (file, key, reason) on the first problem,
+// including keys that no reader consumed (unknown keys).
+SceneConfig read_scene_config(SceneDocument& document);
+
+}  // namespace sphst

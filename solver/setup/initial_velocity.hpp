@@ -1,0 +1,19 @@
+#pragma once
+// Random initial velocities of fixed magnitude (FORMULATION.md §6.1): every particle gets
+// `speed` in a direction drawn from a portable generator (std::mt19937_64, whose output the
+// standard fixes, mapped to angles by our own arithmetic), then the mass-weighted mean is
+// subtracted so the total momentum is zero. Particles are visited in original-id order, so
+// the field depends only on the seed and the particle set.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphst {
+
+template <int Dim>
+void assign_random_velocities(std::span<Vec<Dim>> velocity, std::span<const Real> mass, Real speed,
+                              std::uint64_t seed);
+
+}  // namespace sphst

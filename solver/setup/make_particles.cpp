@@ -1,0 +1,49 @@
+#include "setup/make_particles.hpp"
+
+#include <cmath>
+
+#include "setup/initial_velocity.hpp"
+#include "setup/lattice_fill.hpp"
+#include "setup/particle_csv.hpp"
+
+namespace sphst {
+
+template <int Dim>
+Particles<Dim> make_particles(const SceneConfig& scene) {
+  const int num_phases = static_cast<int>(scene.phases.size());
+  const ParticleSeed seed = scene.particle_file ? read_particle_csv(*scene.particle_file, Dim, num_phases)
+                                                : fill_lattice(scene);
+  const auto n = static_cast<Index>(seed.size());
+  if (scene.initial_velocity.type == InitialVelocityConfig::Type::file && seed.velocity.empty())
+    throw SceneError(scene.file, "initial.velocity.type",
+                     "\"file\" needs velocity columns in the particle file " + scene.particle_file->string());
+  if (scene.initial_velocity.type != InitialVelocityConfig::Type::file && !seed.velocity.empty())
+    throw SceneError(scene.file, "initial.velocity.type",
+                     "the particle file has velocity columns; set type = \"file\" to use them (they are never ignored)");
+
+  Particles<Dim> p;
+  p.resize(n);
+  const Real lattice_volume = std::pow(scene.dx, Dim);
+  for (Index i = 0; i < n; ++i) {
+    const auto s = static_cast<std::size_t>(i);
+    const PhaseConfig& phase = scene.phases[static_cast<std::size_t>(seed.phase[s])];
+    p.id[s] = i;
+    for (int k = 0; k < Dim; ++k) p.position[s][k] = seed.position[s][k];
+    p.phase[s] = seed.phase[s];
+    p.mass[s] = phase.rho0 * (seed.volume.empty() ? lattice_volume : seed.volume[s]);
+    p.density[s] = phase.rho0;
+    p.pressure[s] = 0;
+    p.color[s] = seed.phase[s] == 0 ? 0.0 : 1.0;
+    p.velocity[s].setZero();
+    if (scene.initial_velocity.type == InitialVelocityConfig::Type::file)
+      for (int k = 0; k < Dim; ++k) p.velocity[s][k] = seed.velocity[s][k];
+  }
+  if (scene.initial_velocity.type == InitialVelocityConfig::Type::random)
+    assign_random_velocities<Dim>(p.velocity, p.mass, scene.initial_velocity.speed, scene.initial_velocity.seed);
+  return p;
+}
+
+template Particles<2> make_particles<2>(const SceneConfig&);
+template Particles<3> make_particles<3>(const SceneConfig&);
+
+}  // namespace sphst

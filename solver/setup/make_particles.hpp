@@ -1,0 +1,13 @@
+#pragma once
+// Builds the solver's particles from a scene: lattice fill or CSV file, masses
+// m = rho0 dx^d (or rho0 * volume from the file), density rho0, pressure 0, colour from the
+// phase, and the initial velocities. Original ids follow the generation (or file) order.
+#include "particles/particles.hpp"
+#include "scene/scene_config.hpp"
+
+namespace sphst {
+
+template <int Dim>
+Particles<Dim> make_particles(const SceneConfig& scene);
+
+}  // namespace sphst

@@ -1,0 +1,16 @@
+# Verification: every test_*.cpp here is one GoogleTest executable; its tests are registered
+# with CTest one by one (label "unit"). End-to-end runs of the sphst program are added below
+# (label "e2e"). Long studies carry the label "study" and are excluded from CI (ctest -LE study).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SPHST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${SPHST_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE sphst_core GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)

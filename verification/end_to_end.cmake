@@ -1,0 +1,32 @@
+# End-to-end runs of the sphst program (label "e2e").
+set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+set(FLAT_SCENE ${CMAKE_SOURCE_DIR}/scenes/static_flat_interface.toml)
+
+add_executable(check_free_motion_run end_to_end/check_free_motion_run.cpp)
+target_link_libraries(check_free_motion_run PRIVATE sphst_core)
+
+# The default scene, shortened, with 2 threads: then its output is checked as a whole.
+add_test(NAME e2e.flat_interface.run
+         COMMAND sphst run ${FLAT_SCENE} --out ${E2E_DIR}/flat --overwrite --threads 2
+                 --set time.t_end=0.02 --set output.every=40)
+set_tests_properties(e2e.flat_interface.run PROPERTIES LABELS e2e FIXTURES_SETUP flat_run)
+add_test(NAME e2e.flat_interface.output
+         COMMAND check_free_motion_run ${E2E_DIR}/flat)
+set_tests_properties(e2e.flat_interface.output PROPERTIES LABELS e2e FIXTURES_REQUIRED flat_run)
+
+# Bad input stops the program with exit code 2, a message naming the file, the key and the
+# reason, and no output folder.
+function(sphst_expect_scene_error name key regex)
+  add_test(NAME e2e.bad_scene.${name}
+           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSCENE=${FLAT_SCENE}
+                   -DOUT=${E2E_DIR}/bad_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_scene_error.cmake)
+  set_tests_properties(e2e.bad_scene.${name} PROPERTIES LABELS e2e)
+endfunction()
+sphst_expect_scene_error(negative_dx discretization.dx "must be > 0" discretization.dx=-0.01)
+sphst_expect_scene_error(zero_hdx discretization.hdx "must be > 0" discretization.hdx=0)
+sphst_expect_scene_error(negative_density phase.1.rho0 "must be > 0" phase.1.rho0=-1.0)
+sphst_expect_scene_error(unknown_key discretization.hddx "unknown key" discretization.hddx=1.5)
+sphst_expect_scene_error(wrong_type time.t_end "expected" "time.t_end=\"long\"")
+sphst_expect_scene_error(bad_kernel discretization.kernel "unknown kernel" "discretization.kernel=\"cubical\"")
+sphst_expect_scene_error(dx_not_tiling discretization.dx "whole number" discretization.dx=0.03)
