@@ -23,20 +23,17 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
-# Provenance baked into the binary and written to every summary.json.
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHST_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHST_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPHST_GIT_COMMIT)
-  set(SPHST_GIT_COMMIT "unknown")
-endif()
-if(SPHST_GIT_DIRTY)
-  set(SPHST_GIT_COMMIT "${SPHST_GIT_COMMIT}-dirty")
-endif()
+# Provenance baked into the binary and written to every summary.json (cmake/build_info.cmake).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(SPHST_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -fno-math-errno")
-configure_file(solver/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/sphst/build_info.hpp @ONLY)
+set(SPHST_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/sphst/build_info.hpp)
+set(SPHST_GIT_COMMIT "@SPHST_GIT_COMMIT@")  # left for the build-time step to fill
+configure_file(solver/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/build_info.hpp.in @ONLY)
+add_custom_target(sphst_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DINPUT=${CMAKE_BINARY_DIR}/build_info.hpp.in
+          -DOUTPUT=${SPHST_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${SPHST_BUILD_INFO}
+  COMMENT "Recording the git commit of this build")
 
 add_subdirectory(solver)
 

@@ -6,6 +6,7 @@ add_library(sphst_core STATIC ${SPHST_CORE_SOURCES})
 target_include_directories(sphst_core PUBLIC ${CMAKE_SOURCE_DIR}/solver ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(sphst_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+add_dependencies(sphst_core sphst_build_info)
 vtk_module_autoinit(TARGETS sphst_core MODULES ${VTK_LIBRARIES})
 
 add_executable(sphst app/main.cpp)

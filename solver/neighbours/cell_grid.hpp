@@ -46,21 +46,28 @@ class CellGrid {
 
   // Calls fn(b, r_ab, r2) for every particle b (including a itself) with |r_ab|^2 < support^2,
   // r_ab = minimum image of x_a - x_b. Valid after build() and reordering by its order.
+  // The periodic image is known from the stencil cell, so the pair vector is (x_a - x_b) + s
+  // with s = 0 or +-L: bitwise the same as Domain::minimum_image, without a division per pair.
   template <class Fn>
   void for_each_neighbour(Index a, std::span<const Vec<Dim>> positions, Fn&& fn) const {
     const Vec<Dim> xa = positions[static_cast<std::size_t>(a)];
     const std::array<Index, Dim> ca = coords_of(cell_of_[static_cast<std::size_t>(a)]);
     std::array<std::array<Index, 3>, Dim> nbr{};
+    std::array<std::array<Real, 3>, Dim> shift{};
     std::array<int, Dim> count{};
-    for (int k = 0; k < Dim; ++k) count[k] = stencil_axis(k, ca[k], nbr[k]);
+    for (int k = 0; k < Dim; ++k) count[k] = stencil_axis(k, ca[k], nbr[k], shift[k]);
     const Real s2 = support_ * support_;
     std::array<int, Dim> i{};
     while (true) {
       Index cell = 0;
-      for (int k = Dim - 1; k >= 0; --k) cell = cell * cells_[k] + nbr[k][i[k]];
+      Vec<Dim> s;
+      for (int k = Dim - 1; k >= 0; --k) {
+        cell = cell * cells_[k] + nbr[k][i[k]];
+        s[k] = shift[k][i[k]];
+      }
       const Index end = cell_start_[static_cast<std::size_t>(cell) + 1];
       for (Index b = cell_start_[static_cast<std::size_t>(cell)]; b < end; ++b) {
-        const Vec<Dim> r_ab = domain_.minimum_image(xa - positions[static_cast<std::size_t>(b)]);
+        const Vec<Dim> r_ab = (xa - positions[static_cast<std::size_t>(b)]) + s;
         const Real r2 = r_ab.squaredNorm();
         if (r2 < s2) fn(b, r_ab, r2);
       }
@@ -126,14 +133,28 @@ class CellGrid {
     return c;
   }
 
-  // The distinct cells next to coordinate c on axis k (wrapped if periodic, clipped if open).
-  int stencil_axis(int k, Index c, std::array<Index, 3>& out) const {
+  // The cells next to coordinate c on axis k with the pair-vector shift of each: an open axis
+  // clips at its ends; a periodic axis wraps, and a neighbour across the wrap holds images
+  // displaced by one box length. With 2 cells on a periodic axis the other cell is visited
+  // twice, once per image, and at most one image of a particle is within the support.
+  int stencil_axis(int k, Index c, std::array<Index, 3>& cell, std::array<Real, 3>& shift) const {
     int count = 0;
     for (Index d = -1; d <= 1; ++d) {
-      Index n = c + d;
-      if (domain_.periodic[k]) n = (n + cells_[k]) % cells_[k];
-      else if (n < 0 || n >= cells_[k]) continue;
-      if (std::find(out.begin(), out.begin() + count, n) == out.begin() + count) out[count++] = n;
+      const Index n = c + d;
+      if (!domain_.periodic[k]) {
+        if (n < 0 || n >= cells_[k]) continue;
+        cell[count] = n;
+        shift[count++] = 0;
+      } else if (n < 0) {
+        cell[count] = n + cells_[k];
+        shift[count++] = domain_.length(k);
+      } else if (n >= cells_[k]) {
+        cell[count] = n - cells_[k];
+        shift[count++] = -domain_.length(k);
+      } else {
+        cell[count] = n;
+        shift[count++] = 0;
+      }
     }
     return count;
   }

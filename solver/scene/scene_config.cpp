@@ -1,0 +1,209 @@
+#include "scene/scene_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace sphst {
+namespace {
+
+template <class T>
+std::string to_text(const T& value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string key_in(std::string_view table, std::string_view key) {
+  return std::string(table) + "." + std::string(key);
+}
+
+// Returns value, or throws "<rule> (got <value>)" for key unless ok.
+template <class T>
+T checked(const SceneDocument& doc, std::string_view key, T value, bool ok, const std::string& rule) {
+  if (!ok) doc.fail(key, rule + " (got " + to_text(value) + ")");
+  return value;
+}
+
+// The value of key; required unless a fallback is given.
+template <class T>
+T read(SceneDocument& doc, std::string_view key, const std::optional<T>& fallback = {}) {
+  return fallback ? doc.get_or<T>(key, *fallback) : doc.get<T>(key);
+}
+
+Real positive(SceneDocument& doc, std::string_view key) {
+  const Real value = doc.get<Real>(key);
+  return checked(doc, key, value, value > 0 && std::isfinite(value), "must be > 0 and finite");
+}
+
+Real non_negative(SceneDocument& doc, std::string_view key, std::optional<Real> fallback = {}) {
+  const Real value = read(doc, key, fallback);
+  return checked(doc, key, value, value >= 0 && std::isfinite(value), "must be >= 0 and finite");
+}
+
+// An integer lo <= value <= hi; required unless a fallback is given.
+int integer_in(SceneDocument& doc, std::string_view key, int lo, int hi, std::optional<int> fallback = {}) {
+  const std::int64_t value = read<std::int64_t>(doc, key, fallback);
+  const std::string rule = hi == std::numeric_limits<int>::max()
+                               ? "must be >= " + std::to_string(lo)
+                               : "must be in " + std::to_string(lo) + ".." + std::to_string(hi);
+  return static_cast<int>(checked(doc, key, value, lo <= value && value <= hi, rule));
+}
+
+int phase_index(SceneDocument& doc, std::string_view key, const SceneConfig& config,
+                std::optional<int> fallback = {}) {
+  return integer_in(doc, key, 0, static_cast<int>(config.phases.size()) - 1, fallback);
+}
+
+// An array with one entry per axis (unused components stay T{}).
+template <class T>
+std::array<T, 3> per_axis(SceneDocument& doc, std::string_view key, int dim,
+                          std::optional<std::vector<T>> fallback = {}) {
+  const std::vector<T> values = read(doc, key, fallback);
+  if (static_cast<int>(values.size()) != dim)
+    doc.fail(key, "expected " + std::to_string(dim) + " values (one per axis), got " + std::to_string(values.size()));
+  std::array<T, 3> result{};
+  std::copy(values.begin(), values.end(), result.begin());
+  return result;
+}
+
+void check_ordered(const SceneDocument& doc, std::string_view max_key, const std::array<Real, 3>& min,
+                   const std::array<Real, 3>& max, int dim) {
+  for (int axis = 0; axis < dim; ++axis)
+    if (!(max[axis] > min[axis]) || !std::isfinite(min[axis]) || !std::isfinite(max[axis]))
+      doc.fail(max_key, "must be finite and exceed min on every axis (axis " + std::to_string(axis) + ": min " +
+                            to_text(min[axis]) + ", max " + to_text(max[axis]) + ")");
+}
+
+void read_domain(SceneDocument& doc, SceneConfig& config) {
+  config.domain_min = per_axis<Real>(doc, "domain.min", config.dim);
+  config.domain_max = per_axis<Real>(doc, "domain.max", config.dim);
+  check_ordered(doc, "domain.max", config.domain_min, config.domain_max, config.dim);
+  config.periodic = per_axis<bool>(doc, "domain.periodic", config.dim, std::vector<bool>(config.dim, false));
+}
+
+void read_discretization(SceneDocument& doc, SceneConfig& config) {
+  config.dx = positive(doc, "discretization.dx");
+  try {
+    config.kernel = parse_kernel_type(doc.get<std::string>("discretization.kernel"));
+  } catch (const std::invalid_argument& error) {
+    doc.fail("discretization.kernel", error.what());
+  }
+  config.hdx = positive(doc, "discretization.hdx");
+}
+
+void read_phases(SceneDocument& doc, SceneConfig& config) {
+  const std::size_t count = doc.table_array_size("phase");
+  if (count == 0) doc.fail("phase", "at least one [[phase]] table is required");
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string table = "phase." + std::to_string(i);
+    PhaseConfig phase;
+    phase.name = doc.get<std::string>(key_in(table, "name"));
+    for (const PhaseConfig& earlier : config.phases)
+      if (earlier.name == phase.name) doc.fail(key_in(table, "name"), "duplicate phase name '" + phase.name + "'");
+    phase.rho0 = positive(doc, key_in(table, "rho0"));
+    phase.c = positive(doc, key_in(table, "c"));
+    phase.mu = non_negative(doc, key_in(table, "mu"), 0);
+    config.phases.push_back(phase);
+  }
+}
+
+RegionConfig read_region(SceneDocument& doc, const std::string& table, const SceneConfig& config) {
+  RegionConfig region;
+  const std::string shape_key = key_in(table, "shape");
+  const std::string shape = doc.get<std::string>(shape_key);
+  const std::string ball = config.dim == 2 ? "disc" : "sphere";
+  if (shape == "box") {
+    region.shape = RegionConfig::Shape::box;
+    region.min = per_axis<Real>(doc, key_in(table, "min"), config.dim);
+    region.max = per_axis<Real>(doc, key_in(table, "max"), config.dim);
+    check_ordered(doc, key_in(table, "max"), region.min, region.max, config.dim);
+  } else if (shape == "band") {
+    region.shape = RegionConfig::Shape::band;
+    region.axis = integer_in(doc, key_in(table, "axis"), 0, config.dim - 1);
+    region.lower = doc.get<Real>(key_in(table, "min"));
+    region.upper = doc.get<Real>(key_in(table, "max"));
+    checked(doc, key_in(table, "max"), region.upper, region.upper > region.lower,
+            "must exceed min = " + to_text(region.lower));
+  } else if (shape == ball) {
+    region.shape = RegionConfig::Shape::ball;
+    region.center = per_axis<Real>(doc, key_in(table, "center"), config.dim);
+    region.radius = positive(doc, key_in(table, "radius"));
+  } else {
+    doc.fail(shape_key, "expected \"box\", \"band\" or \"" + ball + "\" in " + std::to_string(config.dim) +
+                            "D, got \"" + shape + "\"");
+  }
+  region.phase = phase_index(doc, key_in(table, "phase"), config);
+  return region;
+}
+
+void read_particles(SceneDocument& doc, SceneConfig& config) {
+  const std::size_t region_count = doc.table_array_size("particles.region");
+  if (doc.has("particles.file")) {
+    if (region_count > 0 || doc.has("particles.fill_phase"))
+      doc.fail("particles", "give either file or a lattice fill (fill_phase, [[particles.region]]), not both");
+    const std::filesystem::path file = doc.folder() / doc.get<std::string>("particles.file");
+    if (!std::filesystem::is_regular_file(file)) doc.fail("particles.file", "file not found: " + file.string());
+    config.particle_file = file;
+    return;
+  }
+  config.fill_phase = phase_index(doc, "particles.fill_phase", config, 0);
+  for (std::size_t i = 0; i < region_count; ++i)
+    config.regions.push_back(read_region(doc, "particles.region." + std::to_string(i), config));
+}
+
+void read_initial(SceneDocument& doc, SceneConfig& config) {
+  InitialVelocityConfig& velocity = config.initial_velocity;
+  const std::string type = doc.get_or<std::string>("initial.velocity.type", "zero");
+  if (type == "zero") {
+    velocity.type = InitialVelocityConfig::Type::zero;
+  } else if (type == "random") {
+    velocity.type = InitialVelocityConfig::Type::random;
+    velocity.speed = non_negative(doc, "initial.velocity.speed");
+    const std::int64_t seed = doc.get<std::int64_t>("initial.velocity.seed");
+    velocity.seed = static_cast<std::uint64_t>(checked(doc, "initial.velocity.seed", seed, seed >= 0, "must be >= 0"));
+  } else if (type == "file") {
+    velocity.type = InitialVelocityConfig::Type::file;
+    if (!config.particle_file) doc.fail("initial.velocity.type", "\"file\" needs a particle file ([particles] file)");
+  } else {
+    doc.fail("initial.velocity.type", "expected \"zero\", \"random\" or \"file\", got \"" + type + "\"");
+  }
+}
+
+void read_time(SceneDocument& doc, SceneConfig& config) {
+  config.t_end = positive(doc, "time.t_end");
+  if (doc.holds<std::string>("time.dt")) {
+    const std::string dt = doc.get<std::string>("time.dt");
+    if (dt != "auto") doc.fail("time.dt", "expected \"auto\" or a number > 0, got \"" + dt + "\"");
+    config.dt = std::nullopt;
+  } else {
+    config.dt = positive(doc, "time.dt");
+  }
+}
+
+void read_output(SceneDocument& doc, SceneConfig& config) {
+  constexpr int max = std::numeric_limits<int>::max();
+  config.output_every = integer_in(doc, "output.every", 1, max);
+  config.diagnostics_every = integer_in(doc, "output.diagnostics_every", 1, max, 1);
+}
+
+}  // namespace
+
+SceneConfig read_scene_config(SceneDocument& doc) {
+  SceneConfig config;
+  config.file = doc.file();
+  config.dim = integer_in(doc, "dim", 2, 3);
+  read_domain(doc, config);
+  read_discretization(doc, config);
+  read_phases(doc, config);
+  read_particles(doc, config);
+  read_initial(doc, config);
+  read_time(doc, config);
+  read_output(doc, config);
+  doc.check_all_consumed();
+  return config;
+}
+
+}  // namespace sphst
