@@ -5,14 +5,27 @@ set(FLAT_SCENE ${CMAKE_SOURCE_DIR}/scenes/static_flat_interface.toml)
 add_executable(check_free_motion_run end_to_end/check_free_motion_run.cpp)
 target_link_libraries(check_free_motion_run PRIVATE sphst_core)
 
-# The default scene, shortened, with 2 threads: then its output is checked as a whole.
-add_test(NAME e2e.flat_interface.run
-         COMMAND sphst run ${FLAT_SCENE} --out ${E2E_DIR}/flat --overwrite --threads 2
-                 --set time.t_end=0.02 --set output.every=40)
-set_tests_properties(e2e.flat_interface.run PROPERTIES LABELS e2e FIXTURES_SETUP flat_run)
-add_test(NAME e2e.flat_interface.output
-         COMMAND check_free_motion_run ${E2E_DIR}/flat)
-set_tests_properties(e2e.flat_interface.output PROPERTIES LABELS e2e FIXTURES_REQUIRED flat_run)
+# A free-motion run through the sphst program, then its output folder checked as a whole.
+function(sphst_free_motion_e2e name scene)
+  add_test(NAME e2e.${name}.run
+           COMMAND sphst run ${scene} --out ${E2E_DIR}/${name} --overwrite --threads 2 ${ARGN})
+  set_tests_properties(e2e.${name}.run PROPERTIES LABELS e2e FIXTURES_SETUP ${name})
+  add_test(NAME e2e.${name}.output COMMAND check_free_motion_run ${E2E_DIR}/${name})
+  set_tests_properties(e2e.${name}.output PROPERTIES LABELS e2e FIXTURES_REQUIRED ${name})
+endfunction()
+# The default scene, shortened.
+sphst_free_motion_e2e(flat_interface ${FLAT_SCENE} --set time.t_end=0.02 --set output.every=40)
+sphst_free_motion_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml)
+sphst_free_motion_e2e(csv_cloud_2d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/csv_cloud_2d.toml)
+# The scene as run, copied into the output folder, repeats the run (here: from the CSV scene).
+add_test(NAME e2e.csv_cloud_2d.rerun_from_output
+         COMMAND sphst run ${E2E_DIR}/csv_cloud_2d/scene.toml --out ${E2E_DIR}/csv_cloud_2d_rerun --overwrite)
+set_tests_properties(e2e.csv_cloud_2d.rerun_from_output PROPERTIES LABELS e2e FIXTURES_REQUIRED csv_cloud_2d
+                     FIXTURES_SETUP csv_cloud_2d_rerun)
+add_test(NAME e2e.csv_cloud_2d.rerun_identical
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${E2E_DIR}/csv_cloud_2d/particles_000020.vtp
+                 ${E2E_DIR}/csv_cloud_2d_rerun/particles_000020.vtp)
+set_tests_properties(e2e.csv_cloud_2d.rerun_identical PROPERTIES LABELS e2e FIXTURES_REQUIRED csv_cloud_2d_rerun)
 
 # Bad input stops the program with exit code 2, a message naming the file, the key and the
 # reason, and no output folder.

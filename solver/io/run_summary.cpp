@@ -28,6 +28,7 @@ void write_run_summary(const std::filesystem::path& dir, const RunSummary& s) {
                      {"seeds", s.seeds},
                      {"scene_file", s.scene_file},
                      {"scene_hash", s.scene_hash}};
+  if (!s.particle_file_hash.empty()) j["provenance"]["particle_file_hash"] = s.particle_file_hash;
   write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 }
 

@@ -29,7 +29,8 @@ struct RunSummary {
   int threads = 1;
   std::vector<std::uint64_t> seeds;
   std::string scene_file;
-  std::string scene_hash;
+  std::string scene_hash;          // of scene.toml as written to the output folder
+  std::string particle_file_hash;  // of the particle CSV, when the scene reads one
   std::map<std::string, double> stage_seconds;  // wall time per stage of the step
 };
 

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
+#include "core/content_hash.hpp"
 #include "io/atomic_file.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
@@ -93,6 +96,13 @@ class Simulation {
 
 // A run never mixes its files with an earlier run's: a non-empty folder is refused unless
 // overwrite is set, in which case its contents are removed first.
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw std::runtime_error("cannot read " + path.string());
+  return bytes;
+}
+
 void prepare_output_folder(const std::filesystem::path& dir, bool overwrite) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec) && std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec)) {
@@ -111,13 +121,23 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
   Simulation<Dim> sim(scene, make_particles<Dim>(scene));  // may throw SceneError: nothing written yet
 
   prepare_output_folder(options.out_dir, options.overwrite);
-  write_file_atomically(options.out_dir / "scene.toml", document.to_toml());
-
   RunSummary summary;
+  // The output folder is self-contained: scene.toml (the scene as run, after --set) and a copy
+  // of the particle file that it names, so `sphst run DIR/scene.toml` repeats the run.
+  SceneDocument as_run = document;
+  if (scene.particle_file) {
+    const std::string name = "input_particles.csv";
+    const std::string bytes = read_file(*scene.particle_file);
+    write_file_atomically(options.out_dir / name, bytes);
+    as_run.apply_override("particles.file='" + name + "'");
+    summary.particle_file_hash = content_hash(bytes);
+  }
+  write_file_atomically(options.out_dir / "scene.toml", as_run.to_toml());
+
   summary.particles = sim.particles().owned;
   summary.threads = options.threads;
   summary.scene_file = scene.file.string();
-  summary.scene_hash = document.content_hash();
+  summary.scene_hash = as_run.content_hash();
   if (scene.initial_velocity.type == InitialVelocityConfig::Type::random)
     summary.seeds.push_back(scene.initial_velocity.seed);
 

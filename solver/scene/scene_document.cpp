@@ -1,5 +1,7 @@
 #include "scene/scene_document.hpp"
 
+#include "core/content_hash.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
@@ -315,13 +317,7 @@ std::string SceneDocument::to_toml() const {
   return out.str();
 }
 
-std::string SceneDocument::content_hash() const {
-  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a 64-bit offset basis and prime
-  for (unsigned char byte : to_toml()) hash = (hash ^ byte) * 1099511628211ull;
-  std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << hash;
-  return out.str();
-}
+std::string SceneDocument::content_hash() const { return sphst::content_hash(to_toml()); }
 
 #define SPHST_SCENE_ACCESSORS(T)                                    \
   template T SceneDocument::get<T>(std::string_view);               \

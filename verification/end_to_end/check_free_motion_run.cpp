@@ -1,6 +1,7 @@
-// Checks the output folder of a free-motion run of the static flat interface scene as a whole:
-// the file contract (names, columns, arrays, provenance) and the physics of free motion
-// (velocities unchanged, x(t) = x(0) + v t with periodic wrap, mass and energy exact).
+// Checks the output folder of a free-motion run as a whole, for any 2D or 3D scene: the file
+// contract (names, columns, arrays, provenance, a self-contained scene.toml) and the physics of
+// free motion (velocities unchanged, x(t) = x(0) + v t with periodic wrap on periodic axes,
+// mass, momentum and kinetic energy constant).
 // Usage: check_free_motion_run DIR. Exit code 0 when every check holds.
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
 
 namespace {
@@ -96,25 +98,31 @@ int main(int argc, char** argv) {
   const long long particles = summary["particles"];
   const long long steps = summary["steps"];
   const double t_end = summary["t_end"];
-  const sphst::SceneDocument as_run = sphst::SceneDocument::load(dir + "/scene.toml");
+  sphst::SceneDocument as_run = sphst::SceneDocument::load(dir + "/scene.toml");
   check(as_run.content_hash() == summary["provenance"]["scene_hash"], "scene.toml hashes to the summary's scene_hash");
+  const sphst::SceneConfig scene = sphst::read_scene_config(as_run);  // self-contained: its particle file is there too
 
-  // diagnostics.csv: header, one row per step, free motion keeps KE, mass and momentum.
+  // diagnostics.csv: header, one row per step; free motion keeps KE, mass and momentum.
   std::string header;
   const auto rows = read_csv(dir + "/diagnostics.csv", header);
   check(header.rfind("step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed", 0) == 0,
         "diagnostics.csv header");
-  check(static_cast<long long>(rows.size()) == steps + 1, "one diagnostics row per step (diagnostics_every = 1)");
+  check(static_cast<long long>(rows.size()) == steps / scene.diagnostics_every + 1 + (steps % scene.diagnostics_every != 0),
+        "one diagnostics row per diagnostics step, plus the last");
   check(std::abs(rows.back()[1] - t_end) <= 4 * eps * t_end, "last row is at t_end");
-  // Sums of N terms in a changing (cell-sorted) order agree to N eps relative.
-  const double sum_tolerance = static_cast<double>(particles) * eps;
-  const double speed = 0.05;  // the scene's initial speed
+  check(std::abs(t_end - scene.t_end) <= 4 * eps * scene.t_end, "the run reached the scene's t_end");
+  // Sums of N terms in a changing (cell-sorted) order agree to N eps relative to the sum of
+  // the magnitudes; |momentum| terms are bounded by mass * max_speed.
+  const double n_eps = static_cast<double>(particles) * eps;
+  const double momentum_scale = rows[0][8] * rows[0][9];
   for (const auto& row : rows) {
-    check(std::abs(row[3] - rows[0][3]) <= sum_tolerance * rows[0][3], "kinetic energy unchanged by free motion");
-    check(std::abs(row[8] - rows[0][8]) <= sum_tolerance * rows[0][8], "mass unchanged");
-    for (int k : {4, 5}) check(std::abs(row[k]) <= 2 * sum_tolerance * speed * rows[0][8], "zero total momentum (mean subtracted)");
+    check(std::abs(row[3] - rows[0][3]) <= n_eps * rows[0][3], "kinetic energy unchanged by free motion");
+    check(std::abs(row[8] - rows[0][8]) <= n_eps * rows[0][8], "mass unchanged");
+    check(row[9] == rows[0][9], "max speed unchanged (bitwise)");
+    for (int k : {4, 5, 6}) check(std::abs(row[k] - rows[0][k]) <= 2 * n_eps * momentum_scale, "momentum unchanged");
   }
-  check(std::abs(rows[0][8] - 1.0 * 0.01 * 0.01 * static_cast<double>(particles)) <= sum_tolerance, "mass = rho0 dx^2 N");
+  if (scene.initial_velocity.type == sphst::InitialVelocityConfig::Type::random)
+    for (int k : {4, 5, 6}) check(std::abs(rows[0][k]) <= 2 * n_eps * momentum_scale, "zero total momentum (mean subtracted)");
 
   // particles.pvd lists every particle file with its time; free motion moves x by v t.
   std::ifstream pvd_file(dir + "/particles.pvd");
@@ -123,30 +131,34 @@ int main(int argc, char** argv) {
   std::vector<Snapshot> snapshots;
   for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
     snapshots.push_back(read_vtp(dir + "/" + (*it)[2].str(), std::stod((*it)[1].str())));
-  check(snapshots.size() >= 2, "particles.pvd lists at least the first and last step");
+  const std::size_t expected_files = static_cast<std::size_t>(steps / scene.output_every + 1 + (steps % scene.output_every != 0));
+  check(snapshots.size() == expected_files, "particles.pvd lists step 0, every output step and the last");
   check(pvd.find("particles_000000.vtp") != std::string::npos, "step 0 is written");
   if (snapshots.size() < 2) return 1;
   check(std::abs(snapshots.back().time - t_end) <= 4 * eps * t_end, "the last step is written");
   const Snapshot& first = snapshots.front();
   for (const Snapshot& s : snapshots) {
     check(s.points == particles, "every file holds every particle");
-    // x accumulates one rounding per step of size ~|x| eps; the box is [0,0.5]x[0,1].
-    const double position_tolerance = 4 * static_cast<double>(steps + 1) * eps;
-    double worst = 0;
+    double worst = 0, scale = 1;
     for (const auto& [id, p0] : first.by_id) {
       const auto it = s.by_id.find(id);
       if (it == s.by_id.end()) { check(false, "particle id present in every file"); break; }
       const auto& p = it->second;
       check(p[3] == p0[3] && p[4] == p0[4] && p[5] == p0[5], "velocities unchanged (bitwise)");
-      const double L[2] = {0.5, 1.0};
-      for (int k = 0; k < 2; ++k) {
+      for (int k = 0; k < scene.dim; ++k) {
         double d = p[k] - (p0[k] + p0[3 + k] * s.time);
-        d -= L[k] * std::nearbyint(d / L[k]);
+        if (scene.periodic[k]) {
+          const double L = scene.domain_max[k] - scene.domain_min[k];
+          d -= L * std::nearbyint(d / L);
+          check(p[k] >= scene.domain_min[k] && p[k] < scene.domain_max[k], "positions wrapped into the periodic box");
+        }
         worst = std::max(worst, std::abs(d));
+        scale = std::max(scale, std::abs(p[k]) + std::abs(p0[k]));
       }
-      check(p[0] >= 0 && p[0] < 0.5 && p[1] >= 0 && p[1] < 1.0, "positions wrapped into the periodic box");
+      for (int k = scene.dim; k < 3; ++k) check(p[k] == 0 && p[3 + k] == 0, "unused components are zero");
     }
-    check(worst <= position_tolerance, "x(t) = x(0) + v t, worst error " + std::to_string(worst));
+    // x accumulates one rounding of size ~|x| eps per step (and per wrap).
+    check(worst <= 4 * static_cast<double>(steps + 1) * eps * scale, "x(t) = x(0) + v t, worst error " + std::to_string(worst));
   }
   if (failures == 0) std::cout << "check_free_motion_run: all checks passed for " << dir << "\n";
   return failures == 0 ? 0 : 1;
