@@ -12,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
+#include "kernels/kernel.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "run/diagnostics.hpp"
 #include "run/progress.hpp"
@@ -55,7 +56,7 @@ class Simulation {
   Simulation(const SceneConfig& scene, Particles<Dim> particles)
       : scene_(scene),
         domain_(make_domain<Dim>(scene)),
-        grid_(domain_, kernel_support_factor(scene.kernel) * scene.h()),
+        grid_(domain_, with_kernel<Dim>(scene.kernel, scene.h(), [](const auto& kernel) { return kernel.support(); })),
         particles_(std::move(particles)) {
     for (const PhaseConfig& phase : scene.phases) c_max_ = std::max(c_max_, phase.c);
     sort_by_cell();

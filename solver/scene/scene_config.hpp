@@ -10,6 +10,7 @@
 
 #include "core/types.hpp"
 #include "kernels/kernel_type.hpp"
+#include "scene/interface_config.hpp"
 #include "scene/scene_document.hpp"
 
 namespace sphst {
@@ -66,6 +67,8 @@ struct SceneConfig {
   // [time]
   Real t_end = 0;          // > 0
   std::optional<Real> dt;  // nullopt: "auto"
+
+  InterfaceConfig interface;  // [interface], hdx_normal, hdx_curvature
 
   // [output]
   int output_every = 0;       // steps between particle files (> 0)
