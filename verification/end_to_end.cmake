@@ -2,29 +2,31 @@
 set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 set(FLAT_SCENE ${CMAKE_SOURCE_DIR}/scenes/static_flat_interface.toml)
 
-add_executable(check_free_motion_run end_to_end/check_free_motion_run.cpp)
-target_link_libraries(check_free_motion_run PRIVATE sphst_core)
+add_executable(check_run_output end_to_end/check_run_output.cpp)
+target_link_libraries(check_run_output PRIVATE sphst_core)
 
-# A free-motion run through the sphst program, then its output folder checked as a whole.
-function(sphst_free_motion_e2e name scene)
+# A run through the sphst program, then its output folder checked as a whole
+# (check_run_output CHECK_ARGS: "" or "--free-motion").
+function(sphst_run_e2e name scene check_args)
   add_test(NAME e2e.${name}.run
            COMMAND sphst run ${scene} --out ${E2E_DIR}/${name} --overwrite --threads 2 ${ARGN})
   set_tests_properties(e2e.${name}.run PROPERTIES LABELS e2e FIXTURES_SETUP ${name})
-  add_test(NAME e2e.${name}.output COMMAND check_free_motion_run ${E2E_DIR}/${name})
+  add_test(NAME e2e.${name}.output COMMAND check_run_output ${E2E_DIR}/${name} ${check_args})
   set_tests_properties(e2e.${name}.output PROPERTIES LABELS e2e FIXTURES_REQUIRED ${name})
 endfunction()
 # The default scene, shortened.
-sphst_free_motion_e2e(flat_interface ${FLAT_SCENE} --set time.t_end=0.02 --set output.every=40)
-sphst_free_motion_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml)
-sphst_free_motion_e2e(csv_cloud_2d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/csv_cloud_2d.toml)
+sphst_run_e2e(flat_interface ${FLAT_SCENE} "" --set time.t_end=0.02 --set output.every=40)
+sphst_run_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml "")
+# A dilute cloud whose particles are farther apart than the kernel support: free motion.
+sphst_run_e2e(csv_cloud_2d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/csv_cloud_2d.toml --free-motion)
 # The scene as run, copied into the output folder, repeats the run (here: from the CSV scene).
 add_test(NAME e2e.csv_cloud_2d.rerun_from_output
          COMMAND sphst run ${E2E_DIR}/csv_cloud_2d/scene.toml --out ${E2E_DIR}/csv_cloud_2d_rerun --overwrite)
 set_tests_properties(e2e.csv_cloud_2d.rerun_from_output PROPERTIES LABELS e2e FIXTURES_REQUIRED csv_cloud_2d
                      FIXTURES_SETUP csv_cloud_2d_rerun)
 add_test(NAME e2e.csv_cloud_2d.rerun_identical
-         COMMAND ${CMAKE_COMMAND} -E compare_files ${E2E_DIR}/csv_cloud_2d/particles_000020.vtp
-                 ${E2E_DIR}/csv_cloud_2d_rerun/particles_000020.vtp)
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${E2E_DIR}/csv_cloud_2d/particles_000400.vtp
+                 ${E2E_DIR}/csv_cloud_2d_rerun/particles_000400.vtp)
 set_tests_properties(e2e.csv_cloud_2d.rerun_identical PROPERTIES LABELS e2e FIXTURES_REQUIRED csv_cloud_2d_rerun)
 
 # Bad input stops the program with exit code 2, a message naming the file, the key and the

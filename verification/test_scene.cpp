@@ -340,6 +340,7 @@ TEST_F(SceneTest, OverrideFloat) {
 TEST_F(SceneTest, OverrideArrayOfTablesAndInlineTable) {
   SceneDocument doc = SceneDocument::load(write(flat_interface));
   doc.apply_override("phase.1.mu=0.1");
+  doc.apply_override("physics.viscosity=\"morris\"");
   doc.apply_override("initial.velocity.speed=0.2");
   doc.apply_override("domain.periodic=[false, true]");
   const SceneConfig config = read_scene_config(doc);
@@ -390,10 +391,12 @@ TEST_F(SceneTest, MalformedOverride) {
 TEST_F(SceneTest, SceneAsRunRoundTrips) {
   SceneDocument doc = SceneDocument::load(write(flat_interface));
   doc.apply_override("phase.1.mu=0.1");
+  doc.apply_override("physics.viscosity=\"morris\"");
   doc.apply_override("time.t_end=0.3333333333333333");
   const std::string text = doc.to_toml();
   EXPECT_EQ(toml::parse(text), toml::parse(replaced(replaced(flat_interface, "c = 20\n", "c = 20\nmu = 0.1\n"),
-                                                    "t_end = 0.5", "t_end = 0.3333333333333333")));
+                                                    "t_end = 0.5", "t_end = 0.3333333333333333") +
+                                           "\n[physics]\nviscosity = \"morris\"\n"));
   SceneDocument again = SceneDocument::load(write(text, "as_run.toml"));
   EXPECT_EQ(again.to_toml(), text);
   EXPECT_EQ(again.content_hash(), doc.content_hash());
@@ -409,6 +412,49 @@ TEST_F(SceneTest, HashIdentifiesContent) {
   EXPECT_EQ(SceneDocument::load(write("# another comment\n\n" + flat_interface, "b.toml")).content_hash(), hash);
   doc.apply_override("discretization.dx=0.02");
   EXPECT_NE(doc.content_hash(), hash);
+}
+
+TEST_F(SceneTest, PhysicsKeysAndTheirDefaults) {
+  SceneConfig config = read(flat_interface);
+  EXPECT_EQ(config.physics.density, DensityForm::summation);
+  EXPECT_EQ(config.physics.eos, EosType::isothermal);
+  EXPECT_EQ(config.physics.pressure, PressureForm::symmetric);
+  EXPECT_EQ(config.physics.viscosity, ViscosityModel::none);
+  EXPECT_EQ(config.physics.xsph, 0.0);
+  EXPECT_FALSE(config.physics.thermal_energy);
+  EXPECT_EQ(config.time.integrator, IntegratorType::verlet);
+  EXPECT_FALSE(config.time.allow_unstable_dt);
+  const std::string with_gamma =
+      replaced(replaced(flat_interface, "mu = 0.0", "mu = 0.0\ngamma = 7"), "c = 20\n", "c = 20\ngamma = 1.4\n");
+  config = read(with_gamma + "\n[physics]\ndensity = \"continuity\"\neos = \"tait\"\npressure = \"rho2\"\n"
+                "viscosity = \"artificial\"\nartificial_alpha = 0.05\nxsph = 0.5\nthermal_energy = true\n");
+  EXPECT_EQ(config.physics.density, DensityForm::continuity);
+  EXPECT_EQ(config.physics.pressure, PressureForm::rho2);
+  EXPECT_EQ(config.physics.viscosity, ViscosityModel::artificial);
+  EXPECT_EQ(config.physics.artificial_alpha, 0.05);
+  EXPECT_EQ(config.physics.xsph, 0.5);
+  EXPECT_TRUE(config.physics.thermal_energy);
+  EXPECT_EQ(config.phases[0].gamma, 7.0);
+  EXPECT_EQ(config.phases[1].gamma, 1.4);
+}
+
+TEST_F(SceneTest, PhysicsKeyErrors) {
+  expect_error(flat_interface + "\n[physics]\nviscosity = \"laminar\"\n", "physics.viscosity",
+               "expected one of \"none\", \"morris\", \"artificial\", got \"laminar\"");
+  expect_error(replaced(flat_interface, "mu = 0.0", "mu = 0.1"), "phase.0.mu",
+               "mu > 0 needs [physics] viscosity = \"morris\"", false);
+  expect_error(flat_interface + "\n[physics]\nviscosity = \"artificial\"\n", "physics.artificial_alpha",
+               "missing required key");
+  expect_error(flat_interface + "\n[physics]\nartificial_alpha = 0.1\n", "physics.artificial_alpha",
+               "applies only to viscosity = \"artificial\"");
+  expect_error(flat_interface + "\n[physics]\nxsph = 1.5\n", "physics.xsph", "must be <= 1 (got 1.5)");
+  expect_error(flat_interface + "\n[physics]\neos = \"tait\"\n", "phase.0.gamma", "missing required key");
+  expect_error(replaced(flat_interface, "mu = 0.0", "mu = 0.0\ngamma = 7"), "phase.0.gamma",
+               "applies only to eos = \"tait\"");
+  expect_error(replaced(flat_interface, "dt = \"auto\"", "dt = \"auto\"\nintegrator = \"euler\""), "time.integrator",
+               "expected one of \"pec\", \"verlet\", got \"euler\"");
+  expect_error(replaced(flat_interface, "dt = \"auto\"", "dt = \"auto\"\nblowup_ke_factor = 0.5"),
+               "time.blowup_ke_factor", "must be > 1 (got 0.5)");
 }
 
 }  // namespace

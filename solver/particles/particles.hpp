@@ -21,6 +21,12 @@ struct Particles {
   std::vector<Real> color;            // 0 on phase 0, 1 on phase 1 (two-phase scenes)
   std::vector<std::int32_t> phase;    // index into the scene's [[phase]] list
   std::vector<Index> id;              // original id (order of generation or of the CSV file)
+  std::vector<Real> internal_energy;  // thermal energy per unit mass: empty unless evolved
+
+  // Start-of-step copies kept by a multi-stage integrator (empty otherwise); reordered with
+  // the rest because a multi-stage step re-sorts between its stages.
+  std::vector<Vec<Dim>> position0, velocity0;
+  std::vector<Real> density0, internal_energy0;
 
   // Particles [0, owned) are this process's; [owned, size()) will hold halo copies once
   // domain decomposition exists. Every loop that updates state runs over owned particles.
@@ -31,10 +37,14 @@ struct Particles {
   template <class Fn>
   void for_each_array(Fn&& fn) {
     fn(position); fn(velocity); fn(mass); fn(density); fn(pressure); fn(color); fn(phase); fn(id);
+    fn(internal_energy); fn(position0); fn(velocity0); fn(density0); fn(internal_energy0);
   }
 
+  // Sizes the arrays every scene has; the optional ones stay empty until a model asks.
   void resize(Index n) {
-    for_each_array([n](auto& array) { array.resize(static_cast<std::size_t>(n)); });
+    const auto size = static_cast<std::size_t>(n);
+    position.resize(size); velocity.resize(size); mass.resize(size); density.resize(size);
+    pressure.resize(size); color.resize(size); phase.resize(size); id.resize(size);
     owned = n;
   }
 };
@@ -51,6 +61,7 @@ class ParticleReorderer {
  private:
   template <class T>
   void permute(std::vector<T>& array, std::span<const Index> order) {
+    if (array.empty()) return;  // an optional array not in use
     auto& scratch = std::get<std::vector<T>>(scratch_);
     scratch.resize(array.size());
     for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = array[static_cast<std::size_t>(order[i])];

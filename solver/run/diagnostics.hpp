@@ -15,7 +15,12 @@ struct Diagnostics {
   Real angular_momentum_z = 0;    // sum m (x v_y - y v_x), about the origin
   Real mass = 0;
   Real max_speed = 0;
+  Index fastest_particle = -1;            // original id of the particle at max_speed
   std::optional<Index> first_non_finite;  // original id of the first particle with a NaN/inf
+  // Energy budget (FORMULATION.md §2), filled by the simulation from its models:
+  Real compressional_energy = 0;  // sum m u(rho), u the EOS's compressional energy per unit mass
+  Real thermal_energy = 0;        // sum m u_thermal (0 unless the thermal energy equation is on)
+  Real total_energy() const { return kinetic_energy + compressional_energy; }
 };
 
 template <int Dim>
@@ -32,7 +37,10 @@ Diagnostics compute_diagnostics(const Particles<Dim>& p) {
     for (int k = 0; k < Dim; ++k) d.momentum[k] += m * v[k];
     d.angular_momentum_z += m * (x[0] * v[1] - x[1] * v[0]);
     d.mass += m;
-    d.max_speed = std::max(d.max_speed, std::sqrt(v2));
+    if (std::sqrt(v2) > d.max_speed) {
+      d.max_speed = std::sqrt(v2);
+      d.fastest_particle = p.id[s];
+    }
     const bool finite = std::isfinite(v2) && x.allFinite() && std::isfinite(p.density[s]) && std::isfinite(p.pressure[s]);
     if (!finite && (bad_slot == p.owned || p.id[s] < p.id[static_cast<std::size_t>(bad_slot)])) bad_slot = i;
   }

@@ -7,16 +7,16 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <optional>
+#include <sstream>
 
 #include "core/content_hash.hpp"
 #include "io/atomic_file.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
-#include "kernels/kernel.hpp"
-#include "neighbours/cell_grid.hpp"
 #include "run/diagnostics.hpp"
 #include "run/progress.hpp"
-#include "run/time_step.hpp"
+#include "run/simulation.hpp"
 #include "setup/make_particles.hpp"
 
 namespace sphst {
@@ -24,79 +24,44 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Accumulates wall time per named stage of the step.
-class StageTimers {
- public:
-  template <class Fn>
-  void time(const char* stage, Fn&& fn) {
-    const auto start = Clock::now();
-    fn();
-    seconds_[stage] += std::chrono::duration<double>(Clock::now() - start).count();
-  }
-  const std::map<std::string, double>& seconds() const { return seconds_; }
-
- private:
-  std::map<std::string, double> seconds_;
-};
-
-template <int Dim>
-Domain<Dim> make_domain(const SceneConfig& scene) {
-  Domain<Dim> d;
-  for (int k = 0; k < Dim; ++k) {
-    d.min[k] = scene.domain_min[k];
-    d.max[k] = scene.domain_max[k];
-    d.periodic[k] = scene.periodic[k];
-  }
-  return d;
+std::string format_ratio(Real dt, const TimeStepLimit& limit) {
+  std::ostringstream out;
+  out << "dt = " << dt << " exceeds the " << limit.name << " limit " << limit.dt << " (ratio " << dt / limit.dt << ")";
+  return out.str();
 }
 
+// A fixed dt above a stability limit at the initial state is an error naming the limit and
+// the ratio, unless the scene allows it (then a warning): stability studies do that on purpose.
 template <int Dim>
-class Simulation {
- public:
-  Simulation(const SceneConfig& scene, Particles<Dim> particles)
-      : scene_(scene),
-        domain_(make_domain<Dim>(scene)),
-        grid_(domain_, with_kernel<Dim>(scene.kernel, scene.h(), [](const auto& kernel) { return kernel.support(); })),
-        particles_(std::move(particles)) {
-    for (const PhaseConfig& phase : scene.phases) c_max_ = std::max(c_max_, phase.c);
-    sort_by_cell();
+void check_fixed_time_step(const SceneConfig& scene, Simulation<Dim>& sim, Real max_speed) {
+  if (!scene.dt) return;
+  for (const TimeStepLimit& limit : sim.time_step_limits(max_speed)) {
+    if (*scene.dt <= limit.dt) continue;
+    if (!scene.time.allow_unstable_dt)
+      throw SceneError(scene.file, "time.dt",
+                       format_ratio(*scene.dt, limit) + "; set [time] allow_unstable_dt = true for a stability study");
+    std::fprintf(stderr, "sphst: warning: %s (allowed by allow_unstable_dt)\n", format_ratio(*scene.dt, limit).c_str());
   }
+}
 
-  const Particles<Dim>& particles() const { return particles_; }
-  StageTimers& timers() { return timers_; }
-
-  Real time_step(Real max_speed) const {
-    return scene_.dt ? *scene_.dt : sound_time_step_limit(scene_.h(), c_max_, max_speed);
+// Why a run must stop, or nothing: a non-finite value, a kinetic-energy runaway, or a speed
+// beyond the sound speed (where the weakly compressible model no longer holds).
+std::optional<std::pair<Index, std::string>> blow_up_reason(const Diagnostics& d, Real initial_ke, Real ke_factor,
+                                                            Real c_max) {
+  if (d.first_non_finite) return std::pair{*d.first_non_finite, std::string("non-finite position, velocity, density or pressure")};
+  if (initial_ke > 0 && d.kinetic_energy > ke_factor * initial_ke) {
+    std::ostringstream reason;
+    reason << "kinetic energy " << d.kinetic_energy << " exceeds " << ke_factor << " x its initial value " << initial_ke;
+    return std::pair{d.fastest_particle, reason.str()};
   }
-
-  // One step of free motion (x += v dt); the flow physics of later issues plugs in here.
-  void advance(Real dt) {
-    timers_.time("integration", [&] {
-#pragma omp parallel for schedule(static)
-      for (Index i = 0; i < particles_.owned; ++i) {
-        auto& x = particles_.position[static_cast<std::size_t>(i)];
-        x = domain_.wrap(x + dt * particles_.velocity[static_cast<std::size_t>(i)]);
-      }
-    });
-    sort_by_cell();
+  if (d.max_speed > c_max) {
+    std::ostringstream reason;
+    reason << "speed " << d.max_speed << " exceeds the sound speed " << c_max;
+    return std::pair{d.fastest_particle, reason.str()};
   }
+  return std::nullopt;
+}
 
- private:
-  void sort_by_cell() {
-    timers_.time("neighbour_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
-  }
-
-  const SceneConfig& scene_;
-  Domain<Dim> domain_;
-  CellGrid<Dim> grid_;
-  Particles<Dim> particles_;
-  ParticleReorderer<Dim> reorder_;
-  StageTimers timers_;
-  Real c_max_ = 0;
-};
-
-// A run never mixes its files with an earlier run's: a non-empty folder is refused unless
-// overwrite is set, in which case its contents are removed first.
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -119,7 +84,10 @@ void prepare_output_folder(const std::filesystem::path& dir, bool overwrite) {
 template <int Dim>
 RunSummary run(const SceneConfig& scene, const SceneDocument& document, const RunOptions& options) {
   omp_set_num_threads(options.threads);
-  Simulation<Dim> sim(scene, make_particles<Dim>(scene));  // may throw SceneError: nothing written yet
+  // Everything that can fail on the input fails here, before the output folder is touched.
+  Simulation<Dim> sim(scene, make_particles<Dim>(scene));
+  Diagnostics diagnostics = sim.diagnostics();
+  check_fixed_time_step(scene, sim, diagnostics.max_speed);
 
   prepare_output_folder(options.out_dir, options.overwrite);
   RunSummary summary;
@@ -134,7 +102,6 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
     summary.particle_file_hash = content_hash(bytes);
   }
   write_file_atomically(options.out_dir / "scene.toml", as_run.to_toml());
-
   summary.particles = sim.particles().owned;
   summary.threads = options.threads;
   summary.scene_file = scene.file.string();
@@ -149,23 +116,27 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
 
   Index step = 0;
   Real t = 0;
-  Diagnostics diagnostics = compute_diagnostics(sim.particles());
   auto write_particles = [&] {
     sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles())); });
   };
-  Real dt = sim.time_step(diagnostics.max_speed);
+  auto next_time_step = [&] {
+    return scene.dt ? *scene.dt : smallest_limit(sim.time_step_limits(diagnostics.max_speed)).dt;
+  };
+  const Real initial_ke = diagnostics.kinetic_energy;
+  const Real c_max = sim.model().max_sound_speed();
+  Real dt = next_time_step();
   diagnostics_csv.append(step, t, dt, diagnostics);
   write_particles();
 
   const Real t_stop = scene.t_end * (1 - 1e-12);  // t accumulates round-off
   while (t < t_stop) {
-    dt = std::min(sim.time_step(diagnostics.max_speed), scene.t_end - t);
-    sim.advance(dt);
+    dt = std::min(next_time_step(), scene.t_end - t);
+    sim.step(dt);
     t += dt;
     ++step;
-    sim.timers().time("diagnostics", [&] { diagnostics = compute_diagnostics(sim.particles()); });
-    if (diagnostics.first_non_finite) {
-      summary.blow_up = BlowUp{step, t, *diagnostics.first_non_finite, "non-finite position, velocity, density or pressure"};
+    sim.timers().time("diagnostics", [&] { diagnostics = sim.diagnostics(); });
+    if (const auto bad = blow_up_reason(diagnostics, initial_ke, scene.time.blowup_ke_factor, c_max)) {
+      summary.blow_up = BlowUp{step, t, bad->first, bad->second};
       break;
     }
     const bool last = !(t < t_stop);

@@ -11,21 +11,14 @@ void read_interface_config(SceneDocument& doc, SceneConfig& config) {
   interface.hdx_normal = doc.has("discretization.hdx_normal") ? positive(doc, "discretization.hdx_normal") : config.hdx;
   interface.hdx_curvature =
       doc.has("discretization.hdx_curvature") ? positive(doc, "discretization.hdx_curvature") : config.hdx;
-
-  const std::string normal = doc.get_or<std::string>("interface.normal", "difference");
-  if (normal == "raw") interface.normal = NormalForm::raw;
-  else if (normal == "difference") interface.normal = NormalForm::difference;
-  else doc.fail("interface.normal", "expected \"raw\" or \"difference\", got \"" + normal + "\"");
-
-  const std::string curvature = doc.get_or<std::string>("interface.curvature", "morris_corrected");
-  if (curvature == "simple") interface.curvature = CurvatureForm::simple;
-  else if (curvature == "difference") interface.curvature = CurvatureForm::difference;
-  else if (curvature == "morris_corrected") interface.curvature = CurvatureForm::morris_corrected;
-  else if (curvature == "adami2010") interface.curvature = CurvatureForm::adami2010;
-  else
-    doc.fail("interface.curvature",
-             "expected \"simple\", \"difference\", \"morris_corrected\" or \"adami2010\", got \"" + curvature + "\"");
-
+  interface.normal = choice<NormalForm>(doc, "interface.normal",
+                                        {{"raw", NormalForm::raw}, {"difference", NormalForm::difference}}, "difference");
+  interface.curvature = choice<CurvatureForm>(doc, "interface.curvature",
+                                              {{"simple", CurvatureForm::simple},
+                                               {"difference", CurvatureForm::difference},
+                                               {"morris_corrected", CurvatureForm::morris_corrected},
+                                               {"adami2010", CurvatureForm::adami2010}},
+                                              "morris_corrected");
   if (doc.has("interface.reliable_eps")) interface.reliable_eps = positive(doc, "interface.reliable_eps");
 }
 

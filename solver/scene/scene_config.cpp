@@ -138,6 +138,7 @@ SceneConfig read_scene_config(SceneDocument& doc) {
   read_particles(doc, config);
   read_initial(doc, config);
   read_time(doc, config);
+  read_physics_config(doc, config);
   read_output(doc, config);
   doc.check_all_consumed();
   return config;

@@ -11,6 +11,7 @@
 #include "core/types.hpp"
 #include "kernels/kernel_type.hpp"
 #include "scene/interface_config.hpp"
+#include "scene/physics_config.hpp"
 #include "scene/scene_document.hpp"
 
 namespace sphst {
@@ -21,6 +22,7 @@ struct PhaseConfig {
   Real rho0 = 0;  // reference density (> 0)
   Real c = 0;     // artificial sound speed (> 0)
   Real mu = 0;    // dynamic viscosity (>= 0)
+  Real gamma = 7; // Tait exponent (eos = "tait")
 };
 
 // One [[particles.region]] table: lattice points inside it take its phase (later regions win).
@@ -68,6 +70,8 @@ struct SceneConfig {
   Real t_end = 0;          // > 0
   std::optional<Real> dt;  // nullopt: "auto"
 
+  PhysicsConfig physics;           // [physics]
+  TimeIntegrationConfig time;      // [time] integrator, allow_unstable_dt, blowup_ke_factor
   InterfaceConfig interface;  // [interface], hdx_normal, hdx_curvature
 
   // [output]

@@ -2,6 +2,8 @@
 // Shared checks for scene readers: each reads one key and fails with the scene file, the key
 // and the rule it broke ("must be > 0 and finite (got -1)").
 #include <algorithm>
+#include <initializer_list>
+#include <utility>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -82,6 +84,19 @@ inline void check_ordered(const SceneDocument& doc, std::string_view max_key, co
     if (!(max[axis] > min[axis]) || !std::isfinite(min[axis]) || !std::isfinite(max[axis]))
       doc.fail(max_key, "must be finite and exceed min on every axis (axis " + std::to_string(axis) + ": min " +
                             to_text(min[axis]) + ", max " + to_text(max[axis]) + ")");
+}
+
+// One of a fixed set of names, mapped to its enum value; `fallback` (a name) when absent.
+template <class E>
+E choice(SceneDocument& doc, std::string_view key, std::initializer_list<std::pair<std::string_view, E>> names,
+         std::string_view fallback) {
+  const std::string value = doc.get_or<std::string>(key, std::string(fallback));
+  std::string expected;
+  for (const auto& [name, e] : names) {
+    if (name == value) return e;
+    expected += (expected.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+  }
+  doc.fail(key, "expected one of " + expected + ", got \"" + value + "\"");
 }
 
 }  // namespace sphst::scene_checks

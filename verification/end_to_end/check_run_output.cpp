@@ -1,8 +1,10 @@
-// Checks the output folder of a free-motion run as a whole, for any 2D or 3D scene: the file
-// contract (names, columns, arrays, provenance, a self-contained scene.toml) and the physics of
-// free motion (velocities unchanged, x(t) = x(0) + v t with periodic wrap on periodic axes,
-// mass, momentum and kinetic energy constant).
-// Usage: check_free_motion_run DIR. Exit code 0 when every check holds.
+// Checks the output folder of a run as a whole, for any 2D or 3D scene: the file contract
+// (names, columns, arrays, ids, provenance, a self-contained scene.toml), the invariants of
+// every scene without walls or body forces (mass exact, total momentum conserved to round-off
+// by the pairwise-antisymmetric forces), and with --free-motion the physics of a scene whose
+// particles never meet (velocities unchanged, x(t) = x(0) + v t with periodic wrap, kinetic
+// energy constant).
+// Usage: check_run_output DIR [--free-motion]. Exit code 0 when every check holds.
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -80,10 +82,11 @@ std::vector<std::vector<double>> read_csv(const std::string& path, std::string& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: check_free_motion_run DIR\n";
+  if (argc < 2 || argc > 3 || (argc == 3 && std::string(argv[2]) != "--free-motion")) {
+    std::cerr << "usage: check_run_output DIR [--free-motion]\n";
     return 2;
   }
+  const bool free_motion = argc == 3;
   const std::string dir = argv[1];
   constexpr double eps = std::numeric_limits<double>::epsilon();
 
@@ -102,24 +105,33 @@ int main(int argc, char** argv) {
   check(as_run.content_hash() == summary["provenance"]["scene_hash"], "scene.toml hashes to the summary's scene_hash");
   const sphst::SceneConfig scene = sphst::read_scene_config(as_run);  // self-contained: its particle file is there too
 
-  // diagnostics.csv: header, one row per step; free motion keeps KE, mass and momentum.
+  // diagnostics.csv: header, one row per diagnostics step; mass and momentum conserved.
   std::string header;
   const auto rows = read_csv(dir + "/diagnostics.csv", header);
-  check(header.rfind("step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed", 0) == 0,
+  check(header == "step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,"
+                  "compressional_energy,thermal_energy,total_energy",
         "diagnostics.csv header");
   check(static_cast<long long>(rows.size()) == steps / scene.diagnostics_every + 1 + (steps % scene.diagnostics_every != 0),
         "one diagnostics row per diagnostics step, plus the last");
   check(std::abs(rows.back()[1] - t_end) <= 4 * eps * t_end, "last row is at t_end");
   check(std::abs(t_end - scene.t_end) <= 4 * eps * scene.t_end, "the run reached the scene's t_end");
   // Sums of N terms in a changing (cell-sorted) order agree to N eps relative to the sum of
-  // the magnitudes; |momentum| terms are bounded by mass * max_speed.
+  // the magnitudes; each |m v| term is at most M max_speed. Momentum: every step adds pairwise
+  // antisymmetric impulses whose rounding is a few eps of |m v| per particle, so the drift
+  // stays within (steps + 1) N eps M max_speed (a round-off bound; any force that is not
+  // antisymmetric breaks it by orders of magnitude).
   const double n_eps = static_cast<double>(particles) * eps;
-  const double momentum_scale = rows[0][8] * rows[0][9];
+  double max_speed = 0;
+  for (const auto& row : rows) max_speed = std::max(max_speed, row[9]);
+  const double momentum_scale = rows[0][8] * max_speed;
   for (const auto& row : rows) {
-    check(std::abs(row[3] - rows[0][3]) <= n_eps * rows[0][3], "kinetic energy unchanged by free motion");
     check(std::abs(row[8] - rows[0][8]) <= n_eps * rows[0][8], "mass unchanged");
+    for (int k : {4, 5, 6})
+      check(std::abs(row[k] - rows[0][k]) <= 2 * static_cast<double>(steps + 1) * n_eps * momentum_scale,
+            "momentum conserved to round-off");
+    if (!free_motion) continue;
+    check(std::abs(row[3] - rows[0][3]) <= n_eps * rows[0][3], "kinetic energy unchanged by free motion");
     check(row[9] == rows[0][9], "max speed unchanged (bitwise)");
-    for (int k : {4, 5, 6}) check(std::abs(row[k] - rows[0][k]) <= 2 * n_eps * momentum_scale, "momentum unchanged");
   }
   if (scene.initial_velocity.type == sphst::InitialVelocityConfig::Type::random)
     for (int k : {4, 5, 6}) check(std::abs(rows[0][k]) <= 2 * n_eps * momentum_scale, "zero total momentum (mean subtracted)");
@@ -144,22 +156,26 @@ int main(int argc, char** argv) {
       const auto it = s.by_id.find(id);
       if (it == s.by_id.end()) { check(false, "particle id present in every file"); break; }
       const auto& p = it->second;
+      for (int k = scene.dim; k < 3; ++k) check(p[k] == 0 && p[3 + k] == 0, "unused components are zero");
+      for (int k = 0; k < scene.dim; ++k)
+        if (scene.periodic[k])
+          check(p[k] >= scene.domain_min[k] && p[k] < scene.domain_max[k], "positions wrapped into the periodic box");
+      if (!free_motion) continue;
       check(p[3] == p0[3] && p[4] == p0[4] && p[5] == p0[5], "velocities unchanged (bitwise)");
       for (int k = 0; k < scene.dim; ++k) {
         double d = p[k] - (p0[k] + p0[3 + k] * s.time);
         if (scene.periodic[k]) {
           const double L = scene.domain_max[k] - scene.domain_min[k];
           d -= L * std::nearbyint(d / L);
-          check(p[k] >= scene.domain_min[k] && p[k] < scene.domain_max[k], "positions wrapped into the periodic box");
         }
         worst = std::max(worst, std::abs(d));
         scale = std::max(scale, std::abs(p[k]) + std::abs(p0[k]));
       }
-      for (int k = scene.dim; k < 3; ++k) check(p[k] == 0 && p[3 + k] == 0, "unused components are zero");
     }
+    if (!free_motion) continue;
     // x accumulates one rounding of size ~|x| eps per step (and per wrap).
     check(worst <= 4 * static_cast<double>(steps + 1) * eps * scale, "x(t) = x(0) + v t, worst error " + std::to_string(worst));
   }
-  if (failures == 0) std::cout << "check_free_motion_run: all checks passed for " << dir << "\n";
+  if (failures == 0) std::cout << "check_run_output: all checks passed for " << dir << "\n";
   return failures == 0 ? 0 : 1;
 }

@@ -1,0 +1,48 @@
+#pragma once
+// Equations of state p(rho) and the compressional energy per unit mass u(rho) that goes with
+// each (du/drho = p / rho^2, u(rho0) = 0), per phase (FORMULATION.md §2).
+#include <cmath>
+#include <vector>
+
+#include "core/types.hpp"
+#include "scene/physics_config.hpp"
+
+namespace sphst {
+
+// Isothermal EOS, Morris 2000 (R 4.5): p = c^2 (rho - rho0).
+inline Real isothermal_pressure(Real rho, Real rho0, Real c) { return c * c * (rho - rho0); }
+
+// Tait EOS (R 2.22): p = (c^2 rho0 / gamma) ((rho/rho0)^gamma - 1).
+inline Real tait_pressure(Real rho, Real rho0, Real c, Real gamma) {
+  return c * c * rho0 / gamma * (std::pow(rho / rho0, gamma) - 1);
+}
+
+// Isothermal compressional energy per unit mass (FORMULATION.md §2): c^2 [ln(rho/rho0) + rho0/rho - 1].
+inline Real isothermal_compressional_energy(Real rho, Real rho0, Real c) {
+  return c * c * (std::log(rho / rho0) + rho0 / rho - 1);
+}
+
+// Tait compressional energy per unit mass, the integral of p/rho^2 from rho0:
+// (c^2/gamma) [((rho/rho0)^(gamma-1) - 1)/(gamma-1) + rho0/rho - 1].
+inline Real tait_compressional_energy(Real rho, Real rho0, Real c, Real gamma) {
+  return c * c / gamma * ((std::pow(rho / rho0, gamma - 1) - 1) / (gamma - 1) + rho0 / rho - 1);
+}
+
+// The scene's EOS with the constants of each phase.
+struct EquationOfState {
+  EosType type = EosType::isothermal;
+  std::vector<Real> rho0, c, gamma;  // per phase
+
+  Real pressure(int phase, Real rho) const {
+    const auto p = static_cast<std::size_t>(phase);
+    return type == EosType::isothermal ? isothermal_pressure(rho, rho0[p], c[p])
+                                       : tait_pressure(rho, rho0[p], c[p], gamma[p]);
+  }
+  Real compressional_energy(int phase, Real rho) const {
+    const auto p = static_cast<std::size_t>(phase);
+    return type == EosType::isothermal ? isothermal_compressional_energy(rho, rho0[p], c[p])
+                                       : tait_compressional_energy(rho, rho0[p], c[p], gamma[p]);
+  }
+};
+
+}  // namespace sphst

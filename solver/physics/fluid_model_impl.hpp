@@ -1,0 +1,185 @@
+#pragma once
+// Definitions of FluidModel<Dim>, instantiated once per dimension (fluid_model_2d.cpp,
+// fluid_model_3d.cpp). The force sweep is templated on kernel, pressure form, viscosity model
+// and density form: the scene's run-time choices are dispatched once per evaluation.
+#include <cmath>
+
+#include "kernels/kernel.hpp"
+#include "physics/fluid_model.hpp"
+#include "physics/pair_terms.hpp"
+#include "physics/sweep.hpp"
+
+namespace sphst {
+namespace fluid_detail {
+
+template <int Dim>
+struct ForceInputs {
+  const Particles<Dim>& p;
+  const std::vector<Real>& mu;  // per phase
+  const std::vector<Real>& c;   // per phase
+  Real h, alpha;
+};
+
+// The fused pressure + viscosity (+ continuity) sweep: one gather loop over neighbour pairs.
+template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, int Dim>
+void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInputs<Dim>& in, Rates<Dim>& out) {
+  const Particles<Dim>& p = in.p;
+  const Real eta2 = 0.01 * in.h * in.h;
+  for_each_owned_particle(p.owned, [&](Index a) {
+    const auto sa = static_cast<std::size_t>(a);
+    const Vec<Dim> v_a = p.velocity[sa];
+    const Real rho_a = p.density[sa], p_a = p.pressure[sa];
+    const Real mu_a = in.mu[static_cast<std::size_t>(p.phase[sa])];
+    const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
+    Vec<Dim> acc = Vec<Dim>::Zero();
+    Real drho = 0;
+    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+      if (b == a) return;
+      const auto sb = static_cast<std::size_t>(b);
+      const Vec<Dim> grad_W = kernel.grad(r_ab, std::sqrt(r2));
+      const Real m_b = p.mass[sb], rho_b = p.density[sb];
+      if constexpr (P == PressureForm::symmetric)
+        acc += symmetric_pressure_term<Dim>(m_b, p_a, p.pressure[sb], rho_a, rho_b, grad_W);
+      else
+        acc += rho2_pressure_term<Dim>(m_b, p_a, p.pressure[sb], rho_a, rho_b, grad_W);
+      if constexpr (V != ViscosityModel::none || Continuity) {
+        const Vec<Dim> v_ab = v_a - p.velocity[sb];
+        const auto phase_b = static_cast<std::size_t>(p.phase[sb]);
+        if constexpr (V == ViscosityModel::morris)
+          acc += morris_viscosity_term<Dim>(m_b, mu_a, in.mu[phase_b], rho_a, rho_b, r_ab, r2, grad_W, v_ab, eta2);
+        if constexpr (V == ViscosityModel::artificial)
+          acc += artificial_viscosity_term<Dim>(m_b, in.alpha, in.h, 0.5 * (c_a + in.c[phase_b]), 0.5 * (rho_a + rho_b),
+                                                r_ab, r2, v_ab, grad_W);
+        if constexpr (Continuity) drho += continuity_term<Dim>(m_b, v_ab, grad_W);
+      }
+    });
+    out.acceleration[sa] = acc;
+    if constexpr (Continuity) out.density_rate[sa] = drho;
+  });
+}
+
+template <class Kernel, int Dim>
+void density_summation_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, Particles<Dim>& p) {
+  for_each_owned_particle(p.owned, [&](Index a) {
+    Real rho = 0;
+    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
+      rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(std::sqrt(r2)));
+    });
+    p.density[static_cast<std::size_t>(a)] = rho;
+  });
+}
+
+template <class Kernel, int Dim>
+void xsph_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
+  for_each_owned_particle(p.owned, [&](Index a) {
+    const auto sa = static_cast<std::size_t>(a);
+    Vec<Dim> dv = Vec<Dim>::Zero();
+    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
+      const auto sb = static_cast<std::size_t>(b);
+      dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb],
+                           kernel.W(std::sqrt(r2)));
+    });
+    out.xsph_velocity[sa] = dv;
+  });
+}
+
+template <class Kernel, int Dim>
+void thermal_energy_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles<Dim>& p, Rates<Dim>& out) {
+  for_each_owned_particle(p.owned, [&](Index a) {
+    const auto sa = static_cast<std::size_t>(a);
+    Real du = 0;
+    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+      if (b == a) return;
+      const auto sb = static_cast<std::size_t>(b);
+      du += thermal_energy_term<Dim>(p.mass[sb], p.pressure[sa], p.pressure[sb], p.density[sa], p.density[sb],
+                                     p.velocity[sa] - p.velocity[sb], kernel.grad(r_ab, std::sqrt(r2)));
+    });
+    out.energy_rate[sa] = du;
+  });
+}
+
+// Calls fn.template operator()<P, V, Continuity>() for the scene's run-time choices.
+template <class Fn>
+void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
+  auto with_density = [&]<PressureForm P, ViscosityModel V>() {
+    if (physics.density == DensityForm::continuity) fn.template operator()<P, V, true>();
+    else fn.template operator()<P, V, false>();
+  };
+  auto with_viscosity = [&]<PressureForm P>() {
+    switch (physics.viscosity) {
+      case ViscosityModel::none: return with_density.template operator()<P, ViscosityModel::none>();
+      case ViscosityModel::morris: return with_density.template operator()<P, ViscosityModel::morris>();
+      case ViscosityModel::artificial: return with_density.template operator()<P, ViscosityModel::artificial>();
+    }
+  };
+  if (physics.pressure == PressureForm::symmetric) with_viscosity.template operator()<PressureForm::symmetric>();
+  else with_viscosity.template operator()<PressureForm::rho2>();
+}
+
+}  // namespace fluid_detail
+
+template <int Dim>
+FluidModel<Dim>::FluidModel(const SceneConfig& scene)
+    : physics_(scene.physics), kernel_(scene.kernel), h_(scene.h()) {
+  eos_.type = physics_.eos;
+  for (const PhaseConfig& phase : scene.phases) {
+    eos_.rho0.push_back(phase.rho0);
+    eos_.c.push_back(phase.c);
+    eos_.gamma.push_back(phase.gamma);
+    mu_.push_back(phase.mu);
+    c_.push_back(phase.c);
+    c_max_ = std::max(c_max_, phase.c);
+    if (physics_.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
+  }
+  support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
+}
+
+template <int Dim>
+void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
+  const auto n = static_cast<std::size_t>(p.size());
+  rates.acceleration.assign(n, Vec<Dim>::Zero());
+  if (physics_.density == DensityForm::continuity) rates.density_rate.assign(n, 0);
+  if (physics_.xsph > 0) rates.xsph_velocity.assign(n, Vec<Dim>::Zero());
+  if (physics_.thermal_energy) {
+    rates.energy_rate.assign(n, 0);
+    if (p.internal_energy.empty()) p.internal_energy.assign(n, 0);
+  }
+}
+
+template <int Dim>
+void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rates<Dim>& rates,
+                               StageTimers& timers) const {
+  with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
+    if (physics_.density == DensityForm::summation)
+      timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, grid, p); });
+    timers.time("pressure", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) {
+        const auto s = static_cast<std::size_t>(a);
+        p.pressure[s] = eos_.pressure(p.phase[s], p.density[s]);
+      });
+    });
+    timers.time("forces", [&] {
+      const fluid_detail::ForceInputs<Dim> in{p, mu_, c_, h_, physics_.artificial_alpha};
+      fluid_detail::with_force_terms(physics_, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
+        fluid_detail::force_sweep<P, V, Continuity>(kernel, grid, in, rates);
+      });
+      if (physics_.xsph > 0) fluid_detail::xsph_sweep(kernel, grid, p, physics_.xsph, rates);
+      if (physics_.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, grid, p, rates);
+    });
+  });
+  Real a_max = 0;  // a fixed-order reduction
+  for (Index a = 0; a < p.owned; ++a) a_max = std::max(a_max, rates.acceleration[static_cast<std::size_t>(a)].norm());
+  rates.max_acceleration = a_max;
+}
+
+template <int Dim>
+Real FluidModel<Dim>::compressional_energy(const Particles<Dim>& p) const {
+  Real energy = 0;
+  for (Index a = 0; a < p.owned; ++a) {
+    const auto s = static_cast<std::size_t>(a);
+    energy += p.mass[s] * eos_.compressional_energy(p.phase[s], p.density[s]);
+  }
+  return energy;
+}
+
+}  // namespace sphst

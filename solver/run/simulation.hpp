@@ -1,0 +1,167 @@
+#pragma once
+// One simulation: the particles, the cell grid, the flow model, and the scene's integrator.
+// The particles are re-sorted by cell right before every evaluation, so rates are always in
+// the current storage order and are consumed before the next sort; only state that lives
+// across a sort (positions, velocities, densities, integrator copies) is reordered.
+#include <algorithm>
+#include <vector>
+
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+#include "physics/fluid_model.hpp"
+#include "physics/sweep.hpp"
+#include "physics/time_step_limits.hpp"
+#include "run/diagnostics.hpp"
+#include "run/stage_timers.hpp"
+#include "scene/scene_config.hpp"
+
+namespace sphst {
+
+template <int Dim>
+Domain<Dim> make_domain(const SceneConfig& scene) {
+  Domain<Dim> d;
+  for (int k = 0; k < Dim; ++k) {
+    d.min[k] = scene.domain_min[k];
+    d.max[k] = scene.domain_max[k];
+    d.periodic[k] = scene.periodic[k];
+  }
+  return d;
+}
+
+template <int Dim>
+class Simulation {
+ public:
+  // Sorts the particles, allocates what the scene's models need and evaluates the rates at t = 0.
+  Simulation(const SceneConfig& scene, Particles<Dim> particles)
+      : integrator_(scene.time.integrator),
+        domain_(make_domain<Dim>(scene)),
+        model_(scene),
+        grid_(domain_, model_.support()),
+        particles_(std::move(particles)) {
+    for (auto& x : particles_.position) x = domain_.wrap(x);
+    model_.allocate(particles_, rates_);
+    const auto n = static_cast<std::size_t>(particles_.size());
+    const bool continuity = model_.physics().density == DensityForm::continuity;
+    if (integrator_ == IntegratorType::pec) {
+      particles_.position0.resize(n);
+      particles_.velocity0.resize(n);
+    }
+    if (continuity) particles_.density0.resize(n);
+    if (!particles_.internal_energy.empty() && integrator_ == IntegratorType::pec) particles_.internal_energy0.resize(n);
+    evaluate();
+  }
+
+  const Particles<Dim>& particles() const { return particles_; }
+  Particles<Dim>& particles() { return particles_; }
+  const Rates<Dim>& rates() const { return rates_; }
+  const FluidModel<Dim>& model() const { return model_; }
+  StageTimers& timers() { return timers_; }
+
+  // The stability limits at the current state (FORMULATION.md §5).
+  std::vector<TimeStepLimit> time_step_limits(Real max_speed) const {
+    return {{"sound", sound_time_step_limit(model_.h(), model_.max_sound_speed(), max_speed)},
+            {"force", force_time_step_limit(model_.h(), rates_.max_acceleration)},
+            {"viscous", viscous_time_step_limit(model_.h(), model_.max_kinematic_viscosity())}};
+  }
+
+  void step(Real dt) {
+    if (integrator_ == IntegratorType::verlet) step_verlet(dt);
+    else step_pec(dt);
+  }
+
+  Diagnostics diagnostics() const {
+    Diagnostics d = compute_diagnostics(particles_);
+    d.compressional_energy = model_.compressional_energy(particles_);
+    if (!particles_.internal_energy.empty())
+      for (Index a = 0; a < particles_.owned; ++a)
+        d.thermal_energy += particles_.mass[static_cast<std::size_t>(a)] * particles_.internal_energy[static_cast<std::size_t>(a)];
+    return d;
+  }
+
+ private:
+  void evaluate() {
+    timers_.time("neighbour_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
+    model_.evaluate(particles_, grid_, rates_, timers_);
+  }
+
+  // Kick-drift-kick velocity Verlet (symplectic for conservative forces), one evaluation per
+  // step. A continuity density is kicked like the velocity; the evaluation at t + dt sees it
+  // predicted as rho + dt drho/dt.
+  void step_verlet(Real dt) {
+    auto& p = particles_;
+    const bool continuity = !rates_.density_rate.empty();
+    timers_.time("integration", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) {
+        const auto s = static_cast<std::size_t>(a);
+        p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
+        if (continuity) {
+          p.density0[s] = p.density[s] + 0.5 * dt * rates_.density_rate[s];
+          p.density[s] = p.density0[s] + 0.5 * dt * rates_.density_rate[s];
+        }
+        if (!p.internal_energy.empty()) p.internal_energy[s] += 0.5 * dt * rates_.energy_rate[s];
+        p.position[s] = domain_.wrap(p.position[s] + dt * moving_velocity(s));
+      });
+    });
+    evaluate();
+    timers_.time("integration", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) {
+        const auto s = static_cast<std::size_t>(a);
+        p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
+        if (continuity) p.density[s] = p.density0[s] + 0.5 * dt * rates_.density_rate[s];
+        if (!p.internal_energy.empty()) p.internal_energy[s] += 0.5 * dt * rates_.energy_rate[s];
+      });
+    });
+  }
+
+  // Predictor-corrector (midpoint), two evaluations per step, as in the seed report's
+  // framework: predict the state at t + dt/2 from the rates at t, evaluate there, advance the
+  // start-of-step state by dt with the midpoint rates, evaluate at t + dt.
+  void step_pec(Real dt) {
+    auto& p = particles_;
+    const bool continuity = !rates_.density_rate.empty(), thermal = !p.internal_energy.empty();
+    timers_.time("integration", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) {
+        const auto s = static_cast<std::size_t>(a);
+        p.position0[s] = p.position[s];
+        p.velocity0[s] = p.velocity[s];
+        p.position[s] = domain_.wrap(p.position[s] + 0.5 * dt * moving_velocity(s));
+        p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
+        if (continuity) {
+          p.density0[s] = p.density[s];
+          p.density[s] += 0.5 * dt * rates_.density_rate[s];
+        }
+        if (thermal) {
+          p.internal_energy0[s] = p.internal_energy[s];
+          p.internal_energy[s] += 0.5 * dt * rates_.energy_rate[s];
+        }
+      });
+    });
+    evaluate();
+    timers_.time("integration", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) {
+        const auto s = static_cast<std::size_t>(a);
+        p.position[s] = domain_.wrap(p.position0[s] + dt * moving_velocity(s));
+        p.velocity[s] = p.velocity0[s] + dt * rates_.acceleration[s];
+        if (continuity) p.density[s] = p.density0[s] + dt * rates_.density_rate[s];
+        if (thermal) p.internal_energy[s] = p.internal_energy0[s] + dt * rates_.energy_rate[s];
+      });
+    });
+    evaluate();
+  }
+
+  // The velocity particles move with: v, plus the XSPH correction when selected (R 2.21).
+  Vec<Dim> moving_velocity(std::size_t s) const {
+    return rates_.xsph_velocity.empty() ? particles_.velocity[s] : Vec<Dim>(particles_.velocity[s] + rates_.xsph_velocity[s]);
+  }
+
+  IntegratorType integrator_;
+  Domain<Dim> domain_;
+  FluidModel<Dim> model_;
+  CellGrid<Dim> grid_;
+  Particles<Dim> particles_;
+  ParticleReorderer<Dim> reorder_;
+  Rates<Dim> rates_;
+  StageTimers timers_;
+};
+
+}  // namespace sphst

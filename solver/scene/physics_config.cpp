@@ -1,0 +1,50 @@
+#include "scene/physics_config.hpp"
+
+#include "scene/scene_config.hpp"
+#include "scene/value_checks.hpp"
+
+namespace sphst {
+
+void read_physics_config(SceneDocument& doc, SceneConfig& config) {
+  using namespace scene_checks;
+  PhysicsConfig& physics = config.physics;
+  physics.density = choice<DensityForm>(
+      doc, "physics.density", {{"summation", DensityForm::summation}, {"continuity", DensityForm::continuity}},
+      "summation");
+  physics.eos = choice<EosType>(doc, "physics.eos", {{"isothermal", EosType::isothermal}, {"tait", EosType::tait}},
+                                "isothermal");
+  physics.pressure = choice<PressureForm>(
+      doc, "physics.pressure", {{"symmetric", PressureForm::symmetric}, {"rho2", PressureForm::rho2}}, "symmetric");
+  physics.viscosity = choice<ViscosityModel>(doc, "physics.viscosity",
+                                             {{"none", ViscosityModel::none},
+                                              {"morris", ViscosityModel::morris},
+                                              {"artificial", ViscosityModel::artificial}},
+                                             "none");
+  if (physics.viscosity == ViscosityModel::artificial) physics.artificial_alpha = positive(doc, "physics.artificial_alpha");
+  else if (doc.has("physics.artificial_alpha"))
+    doc.fail("physics.artificial_alpha", "applies only to viscosity = \"artificial\"");
+  physics.xsph = non_negative(doc, "physics.xsph", 0);
+  checked(doc, "physics.xsph", physics.xsph, physics.xsph <= 1, "must be <= 1");
+  physics.thermal_energy = doc.get_or<bool>("physics.thermal_energy", false);
+
+  // Per phase: the Tait exponent only with the Tait EOS; a viscosity only with a model that
+  // uses it (a mu > 0 that no term reads would be silently ignored).
+  for (std::size_t i = 0; i < config.phases.size(); ++i) {
+    const std::string table = "phase." + std::to_string(i);
+    if (physics.eos == EosType::tait) config.phases[i].gamma = positive(doc, key_in(table, "gamma"));
+    else if (doc.has(key_in(table, "gamma"))) doc.fail(key_in(table, "gamma"), "applies only to eos = \"tait\"");
+    if (config.phases[i].mu > 0 && physics.viscosity != ViscosityModel::morris)
+      doc.fail(key_in(table, "mu"), "mu > 0 needs [physics] viscosity = \"morris\" (the laminar viscosity that uses it)");
+  }
+
+  TimeIntegrationConfig& time = config.time;
+  time.integrator = choice<IntegratorType>(doc, "time.integrator",
+                                           {{"pec", IntegratorType::pec}, {"verlet", IntegratorType::verlet}}, "verlet");
+  time.allow_unstable_dt = doc.get_or<bool>("time.allow_unstable_dt", false);
+  if (doc.has("time.blowup_ke_factor")) {
+    time.blowup_ke_factor = positive(doc, "time.blowup_ke_factor");
+    checked(doc, "time.blowup_ke_factor", time.blowup_ke_factor, time.blowup_ke_factor > 1, "must be > 1");
+  }
+}
+
+}  // namespace sphst

@@ -1,0 +1,36 @@
+#pragma once
+// Flow-physics choices of a scene (FORMULATION.md §2, §5): [physics] and the [time] keys of
+// the integrator. Each term is selectable and absent from the step when not selected.
+#include "core/types.hpp"
+
+namespace sphst {
+
+struct SceneConfig;
+class SceneDocument;
+
+enum class DensityForm { summation, continuity };          // R 4.1; R 2.8
+enum class EosType { isothermal, tait };                   // R 4.5; R 2.22
+enum class PressureForm { symmetric, rho2 };               // R 4.6; R 2.11
+enum class ViscosityModel { none, morris, artificial };    // R 4.7; R 2.12-2.14
+enum class IntegratorType { pec, verlet };
+
+struct PhysicsConfig {
+  DensityForm density = DensityForm::summation;
+  EosType eos = EosType::isothermal;
+  PressureForm pressure = PressureForm::symmetric;
+  ViscosityModel viscosity = ViscosityModel::none;
+  Real artificial_alpha = 0;    // Monaghan alpha (viscosity = "artificial")
+  Real xsph = 0;                // XSPH epsilon, 0 = off (R 2.21)
+  bool thermal_energy = false;  // evolve u by R 2.19 (only when asked for)
+};
+
+struct TimeIntegrationConfig {
+  IntegratorType integrator = IntegratorType::verlet;
+  bool allow_unstable_dt = false;  // a fixed dt above a stability limit warns instead of failing
+  Real blowup_ke_factor = 1e3;     // kinetic energy above this multiple of its start = blown up
+};
+
+// Reads [physics] and the integrator keys of [time] (after the phases are read).
+void read_physics_config(SceneDocument& document, SceneConfig& config);
+
+}  // namespace sphst
