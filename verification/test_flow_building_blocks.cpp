@@ -1,0 +1,129 @@
+// The flow physics' building blocks against analytic values: equations of state and their
+// compressional energies, the time-step limits of FORMULATION.md §5, and summation density on
+// a uniform lattice (equal to rho0 times the lattice sum S0 of the kernel).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "flow_test_support.hpp"
+#include "physics/equation_of_state.hpp"
+#include "physics/time_step_limits.hpp"
+
+namespace sphst {
+namespace {
+
+constexpr Real eps = std::numeric_limits<Real>::epsilon();
+
+// Central difference of g at x with step d: error <= d^2/6 max|g'''| + eps |g| / d.
+template <class G>
+Real derivative(G g, Real x, Real d) {
+  return (g(x + d) - g(x - d)) / (2 * d);
+}
+
+TEST(EquationOfState, PressureVanishesAtRho0AndItsSlopeIsCSquared) {
+  const Real rho0 = 1000, c = 20;
+  EXPECT_EQ(isothermal_pressure(rho0, rho0, c), 0.0);
+  EXPECT_EQ(tait_pressure(rho0, rho0, c, 7), 0.0);
+  EXPECT_EQ(isothermal_pressure(1010, rho0, c), c * c * 10);  // linear: exact
+  // Tait: dp/drho at rho0 is c^2 (the sound speed is c at rest); d = 1e-3 rho0 gives a
+  // truncation error d^2/6 p''' ~ 1e-6 c^2 (gamma = 7: p''' = c^2 (gamma-1)(gamma-2)/rho0^2).
+  const Real slope = derivative([&](Real r) { return tait_pressure(r, rho0, c, 7); }, rho0, 1.0);
+  EXPECT_NEAR(slope, c * c, 1e-5 * c * c);
+  // gamma = 1 is the isothermal EOS.
+  EXPECT_NEAR(tait_pressure(1013, rho0, c, 1), isothermal_pressure(1013, rho0, c), 1e-12 * c * c * 13);
+}
+
+// du/drho = p / rho^2 with u(rho0) = 0 (FORMULATION.md §2), checked by central differences
+// (step 1e-4 rho0: truncation ~1e-8 relative, round-off ~eps |u| / 1e-4 ~ 1e-12 relative).
+TEST(EquationOfState, CompressionalEnergyIsTheIntegralOfPOverRhoSquared) {
+  const Real rho0 = 2, c = 15;
+  for (Real gamma : {7.0, 1.4}) {
+    EXPECT_EQ(tait_compressional_energy(rho0, rho0, c, gamma), 0.0);
+    for (Real rho : {1.9, 2.0, 2.05, 2.3}) {
+      const Real d = 1e-4 * rho0;
+      const Real du = derivative([&](Real r) { return tait_compressional_energy(r, rho0, c, gamma); }, rho, d);
+      EXPECT_NEAR(du, tait_pressure(rho, rho0, c, gamma) / (rho * rho), 1e-7 * c * c / rho0) << gamma << " " << rho;
+    }
+  }
+  EXPECT_EQ(isothermal_compressional_energy(rho0, rho0, c), 0.0);
+  for (Real rho : {1.9, 2.05, 2.3}) {
+    const Real du = derivative([&](Real r) { return isothermal_compressional_energy(r, rho0, c); }, rho, 2e-4);
+    EXPECT_NEAR(du, isothermal_pressure(rho, rho0, c) / (rho * rho), 1e-7 * c * c / rho0);
+  }
+}
+
+// The numbers quoted in FORMULATION.md §5 for dx = 0.01, hdx 1.5, c = 20: sound limit 1.9e-4.
+TEST(TimeStepLimits, FormulasOfSection5) {
+  const Real h = 1.5 * 0.01;
+  EXPECT_DOUBLE_EQ(sound_time_step_limit(h, 20, 0), 0.25 * h / 20);
+  EXPECT_NEAR(sound_time_step_limit(h, 20, 0), 1.9e-4, 0.05e-4);
+  EXPECT_DOUBLE_EQ(viscous_time_step_limit(h, 0.05), 0.125 * h * h / 0.05);
+  EXPECT_DOUBLE_EQ(force_time_step_limit(h, 4.0), 0.25 * std::sqrt(h / 4.0));
+  EXPECT_TRUE(std::isinf(viscous_time_step_limit(h, 0)));
+  EXPECT_TRUE(std::isinf(force_time_step_limit(h, 0)));
+  EXPECT_EQ(smallest_limit({{"sound", 3e-4}, {"force", 1e-4}, {"viscous", 2e-4}}).name, "force");
+}
+
+// On a periodic square lattice every particle sees the same neighbourhood, so summation
+// density is rho0 S0 with S0 = dx^d sum over lattice offsets of W (computed here directly from
+// the kernel, independently of the neighbour search), to round-off (n_nb eps). S0 - 1 is the
+// kernel's lattice error (see test_kernels' Poisson-summation check); it is printed per
+// kernel and hdx.
+template <int Dim, class Shape>
+void check_lattice_density(Real hdx) {
+  const Real dx = 0.05, L = 1.0;
+  SceneConfig scene = test::box_scene(Dim, L, dx, Shape::type, hdx, true);
+  scene.phases = {{"only", 3.0, 10.0, 0.0}};
+  const Kernel<Shape, Dim> kernel(scene.h());
+  const int n = static_cast<int>(std::lround(L / dx)), reach = static_cast<int>(std::ceil(kernel.support() / dx));
+  Real S0 = 0;
+  Index offsets = 0;
+  std::array<int, Dim> i{};
+  i.fill(-reach);
+  while (true) {
+    Vec<Dim> r;
+    for (int k = 0; k < Dim; ++k) r[k] = i[k] * dx;
+    S0 += std::pow(dx, Dim) * kernel.W(r.norm());
+    offsets += kernel.W(r.norm()) > 0;
+    int k = 0;
+    while (k < Dim && ++i[k] > reach) i[k++] = -reach;
+    if (k == Dim) break;
+  }
+  Particles<Dim> p;
+  Index count = 1;
+  for (int k = 0; k < Dim; ++k) count *= n;
+  p.resize(count);
+  for (Index a = 0; a < count; ++a) {
+    Index rest = a;
+    for (int k = 0; k < Dim; ++k) {
+      p.position[static_cast<std::size_t>(a)][k] = (static_cast<Real>(rest % n) + 0.5) * dx;
+      rest /= n;
+    }
+    p.mass[static_cast<std::size_t>(a)] = 3.0 * std::pow(dx, Dim);
+    p.id[static_cast<std::size_t>(a)] = a;
+  }
+  Simulation<Dim> sim(scene, std::move(p));
+  for (const Real rho : sim.particles().density) ASSERT_NEAR(rho, 3.0 * S0, static_cast<Real>(offsets) * eps * 3.0 * S0);
+  std::cout << Dim << "D " << kernel_name(Shape::type) << " hdx " << hdx << ": rho/rho0 - 1 = " << S0 - 1 << "\n";
+}
+
+TEST(SummationDensity, UniformLatticeGivesRho0TimesTheLatticeSum) {
+  for (Real hdx : {1.0, 1.3, 1.5, 2.0}) {
+    check_lattice_density<2, CubicSpline>(hdx);
+    check_lattice_density<2, QuinticSpline>(hdx);
+    check_lattice_density<2, WendlandC2>(hdx);
+    check_lattice_density<2, WendlandC4>(hdx);
+    // The truncated Gaussian jumps by sigma e^-9 at q = 3, where an integer hdx puts lattice
+    // points exactly: rounding of the pair vector then decides whether they count (documented
+    // in gaussian_truncated.hpp), so it is checked at the non-integer hdx only.
+    if (hdx != std::floor(hdx)) check_lattice_density<2, GaussianTruncated>(hdx);
+  }
+  for (Real hdx : {1.3, 1.5}) {
+    check_lattice_density<3, CubicSpline>(hdx);
+    check_lattice_density<3, QuinticSpline>(hdx);
+  }
+}
+
+}  // namespace
+}  // namespace sphst
