@@ -10,7 +10,10 @@ foreach(source ${SPHST_TEST_SOURCES})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE sphst_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread per test process: ctest runs tests in parallel, and oversubscribed
+  # OpenMP barriers make a loaded machine crawl (tests that need threads set them themselves).
+  gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endforeach()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/flow_cases.cmake)

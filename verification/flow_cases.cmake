@@ -1,0 +1,14 @@
+# Flow verification cases (Taylor-Green vortex, standing sound wave): a library used by the
+# ctest gates (test_flow_cases.cpp) and by the full study program (label "study").
+add_library(sphst_flow_cases STATIC flow_cases/taylor_green.cpp flow_cases/acoustic_wave.cpp)
+target_link_libraries(sphst_flow_cases PUBLIC sphst_core)
+target_include_directories(sphst_flow_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/flow_cases)
+target_link_libraries(test_flow_cases PRIVATE sphst_flow_cases)
+
+add_executable(flow_study flow_cases/study_main.cpp)
+target_link_libraries(flow_study PRIVATE sphst_flow_cases)
+foreach(study taylor_green acoustic)
+  add_test(NAME study.flow.${study} COMMAND flow_study ${study} ${CMAKE_BINARY_DIR}/studies/flow_${study}.csv)
+  set_tests_properties(study.flow.${study} PROPERTIES LABELS study)
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/studies)
