@@ -44,4 +44,6 @@ sphst_expect_scene_error(negative_density phase.1.rho0 "must be > 0" phase.1.rho
 sphst_expect_scene_error(unknown_key discretization.hddx "unknown key" discretization.hddx=1.5)
 sphst_expect_scene_error(wrong_type time.t_end "expected" "time.t_end=\"long\"")
 sphst_expect_scene_error(bad_kernel discretization.kernel "unknown kernel" "discretization.kernel=\"cubical\"")
+sphst_expect_scene_error(dt_above_sound_limit time.dt "exceeds the sound limit" time.dt=0.01)
+sphst_expect_scene_error(mu_without_viscosity_model phase.1.mu "needs [physics] viscosity" phase.1.mu=0.05)
 sphst_expect_scene_error(dx_not_tiling discretization.dx "whole number" discretization.dx=0.03)
