@@ -62,7 +62,8 @@ TEST(TimeStepLimits, FormulasOfSection5) {
   EXPECT_DOUBLE_EQ(force_time_step_limit(h, 4.0), 0.25 * std::sqrt(h / 4.0));
   EXPECT_TRUE(std::isinf(viscous_time_step_limit(h, 0)));
   EXPECT_TRUE(std::isinf(force_time_step_limit(h, 0)));
-  EXPECT_EQ(smallest_limit({{"sound", 3e-4}, {"force", 1e-4}, {"viscous", 2e-4}}).name, "force");
+  const std::array<TimeStepLimit, 3> limits{TimeStepLimit{"sound", 3e-4}, TimeStepLimit{"force", 1e-4}, TimeStepLimit{"viscous", 2e-4}};
+  EXPECT_STREQ(smallest_limit(limits).name, "force");
 }
 
 // On a periodic square lattice every particle sees the same neighbourhood, so summation

@@ -54,7 +54,9 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
   vtkNew<vtkCellArray> vertices;
   for (Index i = 0; i < p.owned; ++i) {
     const auto& x = p.position[static_cast<std::size_t>(i)];
-    points->SetPoint(i, x[0], x[1], Dim == 3 ? x[Dim - 1] : 0.0);
+    Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
+    x3.head<Dim>() = x;
+    points->SetPoint(i, x3.data());
     vertices->InsertNextCell(1);
     vertices->InsertCellPoint(i);
   }

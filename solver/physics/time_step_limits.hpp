@@ -3,8 +3,6 @@
 // fixed dt above one of them is an error unless the scene allows it (stability studies).
 #include <cmath>
 #include <limits>
-#include <string>
-#include <vector>
 
 #include "core/types.hpp"
 
@@ -24,12 +22,13 @@ inline Real viscous_time_step_limit(Real h, Real nu_max) {
 }
 
 struct TimeStepLimit {
-  std::string name;  // "sound", "force", "viscous", "capillary"
+  const char* name;  // "sound", "force", "viscous", "capillary"
   Real dt;
 };
 
 // The smallest of the limits.
-inline TimeStepLimit smallest_limit(const std::vector<TimeStepLimit>& limits) {
+template <class Limits>
+TimeStepLimit smallest_limit(const Limits& limits) {
   TimeStepLimit best{"none", std::numeric_limits<Real>::infinity()};
   for (const auto& limit : limits)
     if (limit.dt < best.dt) best = limit;

@@ -4,6 +4,7 @@
 // the current storage order and are consumed before the next sort; only state that lives
 // across a sort (positions, velocities, densities, integrator copies) is reordered.
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include "neighbours/cell_grid.hpp"
@@ -58,10 +59,10 @@ class Simulation {
   StageTimers& timers() { return timers_; }
 
   // The stability limits at the current state (FORMULATION.md §5).
-  std::vector<TimeStepLimit> time_step_limits(Real max_speed) const {
-    return {{"sound", sound_time_step_limit(model_.h(), model_.max_sound_speed(), max_speed)},
-            {"force", force_time_step_limit(model_.h(), rates_.max_acceleration)},
-            {"viscous", viscous_time_step_limit(model_.h(), model_.max_kinematic_viscosity())}};
+  std::array<TimeStepLimit, 3> time_step_limits(Real max_speed) const {
+    return {TimeStepLimit{"sound", sound_time_step_limit(model_.h(), model_.max_sound_speed(), max_speed)},
+            TimeStepLimit{"force", force_time_step_limit(model_.h(), rates_.max_acceleration)},
+            TimeStepLimit{"viscous", viscous_time_step_limit(model_.h(), model_.max_kinematic_viscosity())}};
   }
 
   void step(Real dt) {
