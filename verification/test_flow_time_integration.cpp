@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "flow_test_support.hpp"
+#include "setup/make_particles.hpp"
 
 namespace sphst {
 namespace {
@@ -18,20 +19,8 @@ Real max_energy_error(Real dt, IntegratorType integrator) {
   scene.phases = {{"fluid", 1.0, 10.0, 0.0}};
   scene.physics.pressure = PressureForm::rho2;
   scene.time.integrator = integrator;
-  Particles<2> p = test::random_particles<2>(scene, 0, 0, 1);
-  p.resize(625);
-  for (int j = 0; j < 25; ++j)
-    for (int i = 0; i < 25; ++i) {
-      const auto a = static_cast<std::size_t>(25 * j + i);
-      const Real angle = 2.399963 * static_cast<Real>(a);  // golden-angle directions: deterministic, spread
-      p.position[a] = Vec<2>((i + 0.5) * 0.02, (j + 0.5) * 0.02);
-      p.velocity[a] = Vec<2>(std::cos(angle), std::sin(angle));
-      p.mass[a] = 0.02 * 0.02;
-      p.density[a] = 1.0;
-      p.phase[a] = 0;
-      p.id[a] = static_cast<Index>(a);
-    }
-  Simulation<2> sim(scene, std::move(p));
+  scene.initial_velocity = {InitialVelocityConfig::Type::random, 1.0, 1};
+  Simulation<2> sim(scene, make_particles<2>(scene));  // 25 x 25 lattice
   const Real e0 = sim.diagnostics().total_energy();
   Real worst = 0;
   const int steps = static_cast<int>(std::lround(0.04 / dt));

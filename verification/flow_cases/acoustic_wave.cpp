@@ -5,6 +5,7 @@
 
 #include "lattice_dispersion.hpp"
 #include "run/simulation.hpp"
+#include "setup/make_particles.hpp"
 
 namespace sphst::flow_cases {
 
@@ -20,18 +21,8 @@ AcousticResult run_acoustic_wave(int n, KernelType kernel_type, double hdx) {
   scene.kernel = kernel_type;
   scene.hdx = hdx;
   scene.phases = {{"gas", rho0, c, 0}};
-  Particles<2> p;
-  p.resize(static_cast<Index>(n) * rows);
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < n; ++i) {
-      const auto a = static_cast<std::size_t>(j * n + i);
-      const Real x = (i + 0.5) * dx;
-      p.position[a] = Vec<2>(x, (j + 0.5) * dx);
-      p.velocity[a] = Vec<2>(U * std::cos(k * x), 0);
-      p.mass[a] = rho0 * dx * dx;
-      p.density[a] = rho0;
-      p.id[a] = static_cast<Index>(a);
-    }
+  Particles<2> p = make_particles<2>(scene);  // the cell-centred lattice of the strip
+  for (std::size_t a = 0; a < p.position.size(); ++a) p.velocity[a] = Vec<2>(U * std::cos(k * p.position[a][0]), 0);
   Simulation<2> sim(scene, std::move(p));
 
   AcousticResult result;

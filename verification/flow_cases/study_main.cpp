@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <initializer_list>
+#include <sstream>
 #include <string>
 
 #include "acoustic_wave.hpp"
@@ -16,46 +18,44 @@ using namespace sphst::flow_cases;
 
 namespace {
 
-int taylor_green_study(const std::string& out) {
+// Runs case(n) for every kernel, hdx and resolution of the sweep, printing and writing one CSV
+// row each, with the observed order of error() between successive resolutions.
+template <class Run, class Row>
+int sweep(const std::string& out, const std::string& header, std::initializer_list<int> resolutions, Run run, Row row) {
   std::ofstream csv(out);
-  csv << "kernel,hdx,n,dt,steps,measured_rate,analytic_rate,lattice_rate,error,error_vs_lattice,observed_order,"
-         "particle_steps_per_second\n";
+  csv << "kernel,hdx,n," << header << ",observed_order\n";
   for (KernelType kernel : {KernelType::quintic, KernelType::cubic, KernelType::wendland_c4})
     for (double hdx : {1.3, 1.5, 2.0}) {
       double previous = 0;
-      for (int n : {16, 32, 64, 128}) {
-        const TaylorGreenResult r = run_taylor_green(n, kernel, hdx);
+      for (int n : resolutions) {
+        const auto r = run(n, kernel, hdx);
         const double order = previous > 0 ? std::log2(previous / r.error()) : NAN;
         previous = r.error();
-        std::printf("%-12s hdx %.1f n %4d  rate %.5f analytic %.5f lattice %.5f  error %.3e  vs lattice %.3e  order %.2f\n",
-                    std::string(kernel_name(kernel)).c_str(), hdx, n, r.measured_rate, r.analytic_rate, r.lattice_rate,
-                    r.error(), r.error_vs_lattice(), order);
-        csv << kernel_name(kernel) << ',' << hdx << ',' << n << ',' << r.dt << ',' << r.steps << ',' << r.measured_rate
-            << ',' << r.analytic_rate << ',' << r.lattice_rate << ',' << r.error() << ',' << r.error_vs_lattice() << ','
-            << order << ',' << r.particle_steps_per_second << '\n';
+        std::ostringstream fields;
+        row(fields, r);
+        std::printf("%-12s hdx %.1f n %4d  %s  order %.2f\n", std::string(kernel_name(kernel)).c_str(), hdx, n,
+                    fields.str().c_str(), order);
+        std::fflush(stdout);
+        csv << kernel_name(kernel) << ',' << hdx << ',' << n << ',' << fields.str() << ',' << order << '\n';
       }
     }
   return 0;
 }
 
+int taylor_green_study(const std::string& out) {
+  return sweep(out, "dt,steps,measured_rate,analytic_rate,lattice_rate,error,error_vs_lattice,particle_steps_per_second",
+               {16, 32, 64, 128}, run_taylor_green, [](std::ostream& o, const TaylorGreenResult& r) {
+                 o << r.dt << ',' << r.steps << ',' << r.measured_rate << ',' << r.analytic_rate << ',' << r.lattice_rate
+                   << ',' << r.error() << ',' << r.error_vs_lattice() << ',' << r.particle_steps_per_second;
+               });
+}
+
 int acoustic_study(const std::string& out) {
-  std::ofstream csv(out);
-  csv << "kernel,hdx,n,measured_speed,lattice_speed,error,error_vs_lattice,observed_order\n";
-  for (KernelType kernel : {KernelType::quintic, KernelType::cubic, KernelType::wendland_c4})
-    for (double hdx : {1.3, 1.5, 2.0}) {
-      double previous = 0;
-      for (int n : {25, 50, 100, 200}) {
-        const AcousticResult r = run_acoustic_wave(n, kernel, hdx);
-        const double order = previous > 0 ? std::log2(previous / r.error()) : NAN;
-        previous = r.error();
-        std::printf("%-12s hdx %.1f n %4d  c_measured/c %.6f  lattice %.6f  error %.3e  vs lattice %.3e  order %.2f\n",
-                    std::string(kernel_name(kernel)).c_str(), hdx, n, r.measured_speed_ratio, r.lattice_speed_ratio,
-                    r.error(), r.error_vs_lattice(), order);
-        csv << kernel_name(kernel) << ',' << hdx << ',' << n << ',' << r.measured_speed_ratio << ','
-            << r.lattice_speed_ratio << ',' << r.error() << ',' << r.error_vs_lattice() << ',' << order << '\n';
-      }
-    }
-  return 0;
+  return sweep(out, "measured_speed,lattice_speed,error,error_vs_lattice", {25, 50, 100, 200}, run_acoustic_wave,
+               [](std::ostream& o, const AcousticResult& r) {
+                 o << r.measured_speed_ratio << ',' << r.lattice_speed_ratio << ',' << r.error() << ','
+                   << r.error_vs_lattice();
+               });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "lattice_dispersion.hpp"
 #include "run/simulation.hpp"
+#include "setup/make_particles.hpp"
 
 namespace sphst::flow_cases {
 
@@ -24,18 +25,11 @@ TaylorGreenResult run_taylor_green(int n, KernelType kernel_type, double hdx) {
   scene.physics.viscosity = ViscosityModel::morris;
   scene.t_end = t_end;
 
-  Particles<2> p;
-  p.resize(static_cast<Index>(n) * n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const auto a = static_cast<std::size_t>(j * n + i);
-      const Real x = (i + 0.5) * dx, y = (j + 0.5) * dx;
-      p.position[a] = Vec<2>(x, y);
-      p.velocity[a] = Vec<2>(-U * std::cos(k * x) * std::sin(k * y), U * std::sin(k * x) * std::cos(k * y));
-      p.mass[a] = rho0 * dx * dx;
-      p.density[a] = rho0;
-      p.id[a] = static_cast<Index>(a);
-    }
+  Particles<2> p = make_particles<2>(scene);  // the cell-centred lattice of the box
+  for (std::size_t a = 0; a < p.position.size(); ++a) {
+    const Real x = p.position[a][0], y = p.position[a][1];
+    p.velocity[a] = Vec<2>(-U * std::cos(k * x) * std::sin(k * y), U * std::sin(k * x) * std::cos(k * y));
+  }
   Simulation<2> sim(scene, std::move(p));
 
   TaylorGreenResult result;
