@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "acoustic_wave.hpp"
+#include "lattice_dispersion.hpp"
 #include "taylor_green.hpp"
 
 namespace sphst::flow_cases {
@@ -32,14 +33,15 @@ TEST(TaylorGreen, DecayRateMatchesTheDiscreteOperatorAndTheAnalyticRate) {
 
 // Standing sound wave, quintic hdx 1.5. Against the lattice prediction, what remains is
 // Verlet's frequency error (omega dt)^2/24, the uniform background pressure c^2 rho0 (S0 - 1)
-// that the prediction leaves out (relative 2 |S0 - 1| = 3e-4 at most here) and the
-// nonlinearity (U/c)^2 = 1e-6. Against c k, the error is the kernel's smoothing, second
+// that the prediction leaves out (relative at most 2 |S0 - 1|, S0 the lattice density factor)
+// and the nonlinearity (U/c)^2 = 1e-6. Against c k, the error is the kernel's smoothing, second
 // order in k h: the observed order between n = 25 and 50 must be 2 (+- 0.2) (the study: 1.98, 2.00, 2.00 up to n = 200).
 TEST(AcousticWave, SoundSpeedMatchesTheDiscreteOperatorAndConvergesAtSecondOrder) {
   const AcousticResult coarse = run_acoustic_wave(25, KernelType::quintic, 1.5);
   const AcousticResult fine = run_acoustic_wave(50, KernelType::quintic, 1.5);
   for (const AcousticResult& r : {coarse, fine}) {
-    const double bound = r.omega_dt * r.omega_dt / 24 + 3e-4 + 1e-6;
+    const Real S0 = lattice_density_factor<2>(Kernel<QuinticSpline, 2>(1.5 / r.n), 1.0 / r.n);
+    const double bound = r.omega_dt * r.omega_dt / 24 + 2 * std::abs(S0 - 1) + 1e-6;
     std::printf("n %d: c_measured / c = %.6f (error %.2e), lattice %.6f (%.2e, bound %.2e)\n", r.n, r.measured_speed_ratio,
                 r.error(), r.lattice_speed_ratio, r.error_vs_lattice(), bound);
     EXPECT_LE(r.error_vs_lattice(), bound) << r.n;
