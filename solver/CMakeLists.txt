@@ -9,5 +9,5 @@ target_link_libraries(sphst_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PkgConf
 add_dependencies(sphst_core sphst_build_info)
 vtk_module_autoinit(TARGETS sphst_core MODULES ${VTK_LIBRARIES})
 
-add_executable(sphst app/main.cpp)
+add_executable(sphst app/main.cpp app/geometry_command.cpp)
 target_link_libraries(sphst PRIVATE sphst_core CLI11::CLI11)

@@ -16,4 +16,7 @@ foreach(source ${SPHST_TEST_SOURCES})
 endforeach()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/studies/studies.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/flow_cases.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_end_to_end.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/surface_tension_cases.cmake)

@@ -457,5 +457,22 @@ TEST_F(SceneTest, PhysicsKeyErrors) {
                "time.blowup_ke_factor", "must be > 1 (got 0.5)");
 }
 
+TEST_F(SceneTest, SurfaceTensionKeys) {
+  SceneConfig config = read(flat_interface + "\n[physics]\nsurface_tension = { model = \"stress\", sigma = 2.5, stabilised = true }\n");
+  EXPECT_EQ(config.physics.surface_tension.model, SurfaceTensionModel::stress);
+  EXPECT_EQ(config.physics.surface_tension.sigma, 2.5);
+  EXPECT_TRUE(config.physics.surface_tension.stabilised);
+  EXPECT_EQ(read(flat_interface).physics.surface_tension.model, SurfaceTensionModel::none);
+  expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"csf\" }\n", "physics.surface_tension.sigma",
+               "missing required key");
+  expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"csf\", sigma = -1 }\n",
+               "physics.surface_tension.sigma", "must be > 0 and finite (got -1)");
+  expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"csf\", sigma = 1, stabilised = true }\n",
+               "physics.surface_tension.stabilised", "applies only to model = \"stress\"");
+  expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"brackbill\", sigma = 1 }\n",
+               "physics.surface_tension.model",
+               "expected one of \"none\", \"csf\", \"stress\", \"singularity_free\", got \"brackbill\"");
+}
+
 }  // namespace
 }  // namespace sphst

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/geometry_command.hpp"
 #include "run/run_scene.hpp"
 #include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::PositiveNumber);
   run->add_flag("--overwrite", overwrite, "replace the contents of a non-empty output folder");
+
+  sphst::add_geometry_command(app);
 
   CLI11_PARSE(app, argc, argv);
 

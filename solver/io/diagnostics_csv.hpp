@@ -1,7 +1,8 @@
 #pragma once
 // diagnostics.csv: one row per diagnostics step, columns
 // step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,
-// compressional_energy,thermal_energy,total_energy (= kinetic + compressional), every value
+// compressional_energy,thermal_energy,surface_energy,total_energy (= kinetic + compressional +
+// surface), every value
 // printed to round-trip precision. Rows are flushed whole.
 #include <cstdio>
 #include <filesystem>

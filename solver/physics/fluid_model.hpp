@@ -1,11 +1,13 @@
 #pragma once
 // Weakly compressible flow (FORMULATION.md §2) assembled from a scene's choices: density by
 // summation or continuity, an EOS per phase, the pressure force in the symmetric or p/rho^2
-// form, a viscosity model or none, XSPH and the thermal energy equation only when asked for.
+// form, a viscosity model or none, XSPH and the thermal energy equation only when asked for,
+// and a surface-tension model (FORMULATION.md §4) with the interface geometry it needs.
 // evaluate() computes the rates at the current state; a term that is not selected runs no
 // loop and owns no array.
 #include <vector>
 
+#include "interface/interface_fields.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "particles/particles.hpp"
 #include "physics/equation_of_state.hpp"
@@ -21,6 +23,8 @@ struct Rates {
   std::vector<Real> density_rate;       // continuity density only
   std::vector<Vec<Dim>> xsph_velocity;  // XSPH only: added to v when moving particles
   std::vector<Real> energy_rate;        // thermal energy equation only
+  std::vector<Real> force_pressure;     // the pressure the pressure force sees, when a model replaces p (p*)
+  InterfaceFields<Dim> interface;       // colour, normals, curvature: surface tension only
   Real max_acceleration = 0;            // max |a| over owned particles, for the force limit
 };
 
@@ -35,6 +39,10 @@ class FluidModel {
   Real support() const { return support_; }
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }
+  bool has_surface_tension() const { return physics_.surface_tension.model != SurfaceTensionModel::none; }
+  // Capillary limit (FORMULATION.md §5) with rho_avg the mean of the two phases' rho0; unbounded
+  // without surface tension.
+  Real capillary_time_step() const;
 
   // Sizes the rate arrays and the particles' optional arrays this model uses.
   void allocate(Particles<Dim>& particles, Rates<Dim>& rates) const;
@@ -45,8 +53,11 @@ class FluidModel {
 
   // Sum of m u(rho) over owned particles (storage order).
   Real compressional_energy(const Particles<Dim>& particles) const;
+  // sigma sum V |n| from the last evaluation's geometry (0 without surface tension).
+  Real surface_energy(const Particles<Dim>& particles, const Rates<Dim>& rates) const;
 
  private:
+  SceneConfig scene_;
   PhysicsConfig physics_;
   EquationOfState eos_;
   KernelType kernel_;

@@ -3,11 +3,16 @@
 // fluid_model_3d.cpp). The force sweep is templated on kernel, pressure form, viscosity model
 // and density form: the scene's run-time choices are dispatched once per evaluation.
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "kernels/kernel.hpp"
 #include "physics/fluid_model.hpp"
 #include "physics/pair_terms.hpp"
+#include "interface/interface_geometry.hpp"
 #include "physics/sweep.hpp"
+#include "surface_tension/surface_tension.hpp"
+#include "surface_tension/surface_tension_pairs.hpp"
 
 namespace sphst {
 namespace fluid_detail {
@@ -15,6 +20,7 @@ namespace fluid_detail {
 template <int Dim>
 struct ForceInputs {
   const Particles<Dim>& p;
+  std::span<const Real> pressure;  // p, or p* when a surface-tension model replaces it
   const std::vector<Real>& mu;  // per phase
   const std::vector<Real>& c;   // per phase
   Real h, alpha;
@@ -28,7 +34,7 @@ void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInp
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     const Vec<Dim> v_a = p.velocity[sa];
-    const Real rho_a = p.density[sa], p_a = p.pressure[sa];
+    const Real rho_a = p.density[sa], p_a = in.pressure[sa];
     const Real mu_a = in.mu[static_cast<std::size_t>(p.phase[sa])];
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
     Vec<Dim> acc = Vec<Dim>::Zero();
@@ -39,9 +45,9 @@ void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInp
       const Vec<Dim> grad_W = kernel.grad(r_ab, std::sqrt(r2));
       const Real m_b = p.mass[sb], rho_b = p.density[sb];
       if constexpr (P == PressureForm::symmetric)
-        acc += symmetric_pressure_term<Dim>(m_b, p_a, p.pressure[sb], rho_a, rho_b, grad_W);
+        acc += symmetric_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
       else
-        acc += rho2_pressure_term<Dim>(m_b, p_a, p.pressure[sb], rho_a, rho_b, grad_W);
+        acc += rho2_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
       if constexpr (V != ViscosityModel::none || Continuity) {
         const Vec<Dim> v_ab = v_a - p.velocity[sb];
         const auto phase_b = static_cast<std::size_t>(p.phase[sb]);
@@ -120,7 +126,7 @@ void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
 
 template <int Dim>
 FluidModel<Dim>::FluidModel(const SceneConfig& scene)
-    : physics_(scene.physics), kernel_(scene.kernel), h_(scene.h()) {
+    : scene_(scene), physics_(scene.physics), kernel_(scene.kernel), h_(scene.h()) {
   eos_.type = physics_.eos;
   for (const PhaseConfig& phase : scene.phases) {
     eos_.rho0.push_back(phase.rho0);
@@ -132,6 +138,19 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene)
     if (physics_.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
   }
   support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
+  if (has_surface_tension()) support_ = std::max(support_, interface_support(scene));
+}
+
+template <int Dim>
+Real FluidModel<Dim>::capillary_time_step() const {
+  if (!has_surface_tension()) return std::numeric_limits<Real>::infinity();
+  const Real rho_avg = 0.5 * (eos_.rho0[0] + eos_.rho0[1]);
+  return capillary_time_step_limit(h_, rho_avg, physics_.surface_tension.sigma);
+}
+
+template <int Dim>
+Real FluidModel<Dim>::surface_energy(const Particles<Dim>& p, const Rates<Dim>& rates) const {
+  return has_surface_tension() ? sphst::surface_energy(p, rates.interface, physics_.surface_tension.sigma) : 0;
 }
 
 template <int Dim>
@@ -144,6 +163,10 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
     rates.energy_rate.assign(n, 0);
     if (p.internal_energy.empty()) p.internal_energy.assign(n, 0);
   }
+  if (has_surface_tension()) {
+    rates.interface.resize(p.size());
+    if (surface_tension_model<Dim>(physics_.surface_tension.model).force_pressure) rates.force_pressure.assign(n, 0);
+  }
 }
 
 template <int Dim>
@@ -152,20 +175,31 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rat
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
     if (physics_.density == DensityForm::summation)
       timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, grid, p); });
+    if (has_surface_tension())
+      timers.time("interface", [&] { compute_interface_geometry(scene_, p, grid, rates.interface); });
     timers.time("pressure", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
         p.pressure[s] = eos_.pressure(p.phase[s], p.density[s]);
       });
     });
+    const SurfaceTensionModelEntry<Dim>* surface_tension =
+        has_surface_tension() ? &surface_tension_model<Dim>(physics_.surface_tension.model) : nullptr;
+    const SurfaceTensionInputs<Dim> st_inputs{p, grid, rates.interface, scene_, physics_.surface_tension.sigma};
+    if (surface_tension && surface_tension->force_pressure)
+      timers.time("surface_tension", [&] { surface_tension->force_pressure(st_inputs, rates.force_pressure); });
     timers.time("forces", [&] {
-      const fluid_detail::ForceInputs<Dim> in{p, mu_, c_, h_, physics_.artificial_alpha};
+      const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
+                                                                          : std::span<const Real>(rates.force_pressure);
+      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, physics_.artificial_alpha};
       fluid_detail::with_force_terms(physics_, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
         fluid_detail::force_sweep<P, V, Continuity>(kernel, grid, in, rates);
       });
       if (physics_.xsph > 0) fluid_detail::xsph_sweep(kernel, grid, p, physics_.xsph, rates);
       if (physics_.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, grid, p, rates);
     });
+    if (surface_tension)
+      timers.time("surface_tension", [&] { surface_tension->add_acceleration(st_inputs, rates.acceleration); });
   });
   Real a_max = 0;  // a fixed-order reduction
   for (Index a = 0; a < p.owned; ++a) a_max = std::max(a_max, rates.acceleration[static_cast<std::size_t>(a)].norm());

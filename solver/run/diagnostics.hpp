@@ -20,7 +20,8 @@ struct Diagnostics {
   // Energy budget (FORMULATION.md §2), filled by the simulation from its models:
   Real compressional_energy = 0;  // sum m u(rho), u the EOS's compressional energy per unit mass
   Real thermal_energy = 0;        // sum m u_thermal (0 unless the thermal energy equation is on)
-  Real total_energy() const { return kinetic_energy + compressional_energy; }
+  Real surface_energy = 0;        // sigma sum V delta_s (0 without surface tension)
+  Real total_energy() const { return kinetic_energy + compressional_energy + surface_energy; }
 };
 
 template <int Dim>

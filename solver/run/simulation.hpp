@@ -59,10 +59,11 @@ class Simulation {
   StageTimers& timers() { return timers_; }
 
   // The stability limits at the current state (FORMULATION.md §5).
-  std::array<TimeStepLimit, 3> time_step_limits(Real max_speed) const {
+  std::array<TimeStepLimit, 4> time_step_limits(Real max_speed) const {
     return {TimeStepLimit{"sound", sound_time_step_limit(model_.h(), model_.max_sound_speed(), max_speed)},
             TimeStepLimit{"force", force_time_step_limit(model_.h(), rates_.max_acceleration)},
-            TimeStepLimit{"viscous", viscous_time_step_limit(model_.h(), model_.max_kinematic_viscosity())}};
+            TimeStepLimit{"viscous", viscous_time_step_limit(model_.h(), model_.max_kinematic_viscosity())},
+            TimeStepLimit{"capillary", model_.capillary_time_step()}};
   }
 
   void step(Real dt) {
@@ -73,6 +74,7 @@ class Simulation {
   Diagnostics diagnostics() const {
     Diagnostics d = compute_diagnostics(particles_);
     d.compressional_energy = model_.compressional_energy(particles_);
+    d.surface_energy = model_.surface_energy(particles_, rates_);
     if (!particles_.internal_energy.empty())
       for (Index a = 0; a < particles_.owned; ++a)
         d.thermal_energy += particles_.mass[static_cast<std::size_t>(a)] * particles_.internal_energy[static_cast<std::size_t>(a)];

@@ -27,6 +27,25 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
   checked(doc, "physics.xsph", physics.xsph, physics.xsph <= 1, "must be <= 1");
   physics.thermal_energy = doc.get_or<bool>("physics.thermal_energy", false);
 
+  SurfaceTensionConfig& st = physics.surface_tension;
+  st.model = choice<SurfaceTensionModel>(doc, "physics.surface_tension.model",
+                                         {{"none", SurfaceTensionModel::none},
+                                          {"csf", SurfaceTensionModel::csf},
+                                          {"stress", SurfaceTensionModel::stress},
+                                          {"singularity_free", SurfaceTensionModel::singularity_free}},
+                                         "none");
+  if (st.model != SurfaceTensionModel::none) {
+    st.sigma = positive(doc, "physics.surface_tension.sigma");
+    if (config.phases.size() != 2)
+      doc.fail("physics.surface_tension.model", "two-phase surface tension needs exactly two [[phase]] tables (got " +
+                                                    std::to_string(config.phases.size()) + ")");
+  } else if (doc.has("physics.surface_tension.sigma")) {
+    doc.fail("physics.surface_tension.sigma", "applies only with a surface-tension model");
+  }
+  if (st.model == SurfaceTensionModel::stress) st.stabilised = doc.get_or<bool>("physics.surface_tension.stabilised", false);
+  else if (doc.has("physics.surface_tension.stabilised"))
+    doc.fail("physics.surface_tension.stabilised", "applies only to model = \"stress\"");
+
   // Per phase: the Tait exponent only with the Tait EOS; a viscosity only with a model that
   // uses it (a mu > 0 that no term reads would be silently ignored).
   for (std::size_t i = 0; i < config.phases.size(); ++i) {

@@ -13,6 +13,14 @@ enum class EosType { isothermal, tait };                   // R 4.5; R 2.22
 enum class PressureForm { symmetric, rho2 };               // R 4.6; R 2.11
 enum class ViscosityModel { none, morris, artificial };    // R 4.7; R 2.12-2.14
 enum class IntegratorType { pec, verlet };
+enum class SurfaceTensionModel { none, csf, stress, singularity_free };  // R 4.18; R 4.19-4.22; R 4.23-4.25
+
+// [physics] surface_tension = { model = ..., sigma = ..., stabilised = ... } (FORMULATION.md §4).
+struct SurfaceTensionConfig {
+  SurfaceTensionModel model = SurfaceTensionModel::none;
+  Real sigma = 0;           // surface-tension coefficient (> 0 unless model = "none")
+  bool stabilised = false;  // stress model only: S* = S - I max(delta_s) (R 4.22)
+};
 
 struct PhysicsConfig {
   DensityForm density = DensityForm::summation;
@@ -22,6 +30,7 @@ struct PhysicsConfig {
   Real artificial_alpha = 0;    // Monaghan alpha (viscosity = "artificial")
   Real xsph = 0;                // XSPH epsilon, 0 = off (R 2.21)
   bool thermal_energy = false;  // evolve u by R 2.19 (only when asked for)
+  SurfaceTensionConfig surface_tension;
 };
 
 struct TimeIntegrationConfig {

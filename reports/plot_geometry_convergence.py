@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""Figures and tables of the interface-geometry convergence study (issue 4).
+
+Reads DIR/geometry_errors.csv and DIR/geometry_orders.csv written by
+build/verification/geometry_convergence --out DIR, and writes into OUT:
+  geometry_<shape>_<normal>_<curvature>_<subset>.png
+                                             errors against dx (log-log): one row of panels per
+                                             arrangement, one panel per metric, one line per
+                                             kernel (quintic, cubic), hdx (1.0, 1.5) and series
+  geometry_table.md                          errors and observed orders for quintic and cubic,
+                                             hdx 1.0 and 1.5, on the circle (lattice, jittered,
+                                             rings), for the chosen normal and curvature forms
+Only rows with reliable_eps = --eps (default 0.01) are used.
+Usage: plot_geometry_convergence.py DIR OUT [--normal difference] [--curvature morris_corrected] [--eps 0.01]
+"""
+import argparse
+import csv
+import os
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+METRICS = [("angle_l2", "normal angle L2 [rad]"), ("angle_linf", "normal angle Linf [rad]"),
+           ("kappa_l2", "kappa L2 / kappa_ref"), ("kappa_linf", "kappa Linf / kappa_ref"),
+           ("kappa_level_l2", "kappa - level-set kappa, L2 / kappa_ref"),
+           ("kappa_mean_error", "|averaged kappa error| / kappa_ref")]
+ARRANGEMENTS = ("lattice", "jitter0.1", "jitter0.2", "rings")
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def relative(row, metric):
+    value = abs(float(row[metric]))
+    scale = float(row["kappa_scale"])
+    return value / scale if metric.startswith("kappa") and scale > 0 else value
+
+
+def series_key(row):
+    return (row["arrangement"], row["kernel"], row["series"], row["series_hdx_normal"], row["series_hdx_curvature"])
+
+
+def plot(rows, shape, normal, curvature, subset, out):
+    chosen = [r for r in rows if r["shape"] == shape and r["normal"] == normal and r["curvature"] == curvature
+              and r["subset"] == subset]
+    arrangements = [a for a in ARRANGEMENTS if any(r["arrangement"] == a for r in chosen)]
+    if not arrangements:
+        return None
+    groups = defaultdict(list)
+    for r in chosen:
+        groups[series_key(r)].append(r)
+    fig, axes = plt.subplots(len(arrangements), len(METRICS), figsize=(4.2 * len(METRICS), 3.6 * len(arrangements)),
+                             squeeze=False)
+    for key, group in sorted(groups.items()):
+        arrangement, kernel, series, hn, hc = key
+        if kernel not in ("quintic", "cubic") or hn != hc or hn not in ("1", "1.5"):
+            continue
+        group.sort(key=lambda r: -float(r["dx"]))
+        dx = [float(r["dx"]) for r in group]
+        style = ("-" if series == "fixed_hdx" else "--") + ("o" if kernel == "quintic" else "s")
+        row = arrangements.index(arrangement)
+        for ax, (metric, label) in zip(axes[row], METRICS):
+            ax.loglog(dx, [relative(r, metric) for r in group], style, markersize=3,
+                      label=f"{kernel} {series} hdx {hn}")
+            ax.set_title(f"{arrangement}: {label}", fontsize=8)
+            ax.set_xlabel("dx", fontsize=8)
+    for row in axes:
+        row[0].legend(fontsize=6)
+    fig.suptitle(f"{shape}: normal {normal}, curvature {curvature}, {subset} particles "
+                 "(solid: fixed hdx, dashed: fixed h)")
+    fig.tight_layout()
+    path = os.path.join(out, f"geometry_{shape}_{normal}_{curvature}_{subset}.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def table(rows, orders, normal, curvature, out):
+    lines = [f"# Circle R = 0.25: normal `{normal}`, curvature `{curvature}`", "",
+             "Errors over the reliable particles within twice the normal support of the interface "
+             "(`reliable`) and within h of it (`near`); kappa errors relative to 1/R = 4; `mean` is "
+             "the delta-weighted mean curvature error sum (kappa - 1/R) V |n| / sum V |n| / (1/R) "
+             "(signed); `level`: kappa against the curvature of the level set through each particle "
+             "(1/r). `spurious`: reliable normals farther than two normal supports from the "
+             "interface. Orders: least-squares slope of log error against log dx.", ""]
+    chosen = [r for r in rows if r["shape"] == "circle" and r["normal"] == normal and r["curvature"] == curvature]
+    for subset in ("reliable", "near"):
+        lines += [f"## {subset}", "",
+                  "| arrangement | kernel | series | hdx | 1/dx | count | spurious | angle L2 | angle Linf | "
+                  "kappa L2 | kappa Linf | level L2 | mean |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        for arrangement in ("lattice", "jitter0.1", "jitter0.2", "rings"):
+            for kernel in ("quintic", "cubic"):
+                for series in ("fixed_hdx", "fixed_h"):
+                    for hdx in ("1", "1.5"):
+                        group = [r for r in chosen if r["arrangement"] == arrangement and r["kernel"] == kernel
+                                 and r["series"] == series and r["series_hdx_normal"] == hdx
+                                 and r["series_hdx_curvature"] == hdx and r["subset"] == subset]
+                        for r in sorted(group, key=lambda r: -float(r["dx"])):
+                            scale = float(r["kappa_scale"])
+                            lines.append(
+                                f"| {arrangement} | {kernel} | {series} | {float(r['hdx_normal']):g} | "
+                                f"{1 / float(r['dx']):.0f} | {r['count']} | {r['spurious']} | "
+                                f"{float(r['angle_l2']):.2e} | {float(r['angle_linf']):.2e} | "
+                                f"{float(r['kappa_l2']) / scale:.2e} | {float(r['kappa_linf']) / scale:.2e} | "
+                                f"{float(r['kappa_level_l2']) / scale:.2e} | "
+                                f"{float(r['kappa_mean_error']) / scale:+.2e} |")
+        lines += ["", f"### observed orders ({subset})", "",
+                  "| arrangement | kernel | series | hdx | angle L2 | angle Linf | kappa L2 | kappa Linf | level L2 | "
+                  "mean |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        fits = defaultdict(dict)
+        steps = defaultdict(lambda: defaultdict(list))
+        for o in orders:
+            if (o["shape"] != "circle" or o["normal"] != normal or o["curvature"] != curvature
+                    or o["subset"] != subset or o["series_hdx_normal"] != o["series_hdx_curvature"]):
+                continue
+            key = (o["arrangement"], o["kernel"], o["series"], o["series_hdx_normal"])
+            steps[key][o["metric"]].append(o)
+        for key, by_metric in steps.items():
+            for metric, items in by_metric.items():
+                # the fit spans every level: its dx_coarse/dx_fine are the ends of the series
+                ends = max(items, key=lambda o: float(o["dx_coarse"]) / float(o["dx_fine"]))
+                fits[key][metric] = (float(ends["order"]), [float(o["order"]) for o in items if o is not ends])
+        for arrangement in ("lattice", "jitter0.1", "jitter0.2", "rings"):
+            for kernel in ("quintic", "cubic"):
+                for series in ("fixed_hdx", "fixed_h"):
+                    for hdx in ("1", "1.5"):
+                        f = fits.get((arrangement, kernel, series, hdx))
+                        if not f:
+                            continue
+                        cells = []
+                        for metric, _ in METRICS:
+                            fit, pairs = f.get(metric, (float("nan"), []))
+                            cells.append(f"{fit:.2f} ({', '.join(f'{p:.1f}' for p in pairs)})")
+                        lines.append(f"| {arrangement} | {kernel} | {series} | {hdx} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines.append("Orders: the fit over all levels, then (in brackets) the order between successive levels.")
+    path = os.path.join(out, "geometry_table.md")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir")
+    parser.add_argument("out")
+    parser.add_argument("--normal", default="difference")
+    parser.add_argument("--curvature", default="morris_corrected")
+    parser.add_argument("--eps", type=float, default=0.01)
+    args = parser.parse_args()
+    rows = [r for r in read(os.path.join(args.dir, "geometry_errors.csv")) if float(r["reliable_eps"]) == args.eps]
+    orders = [o for o in read(os.path.join(args.dir, "geometry_orders.csv")) if float(o["reliable_eps"]) == args.eps]
+    os.makedirs(args.out, exist_ok=True)
+    written = [table(rows, orders, args.normal, args.curvature, args.out)]
+    for shape in sorted({r["shape"] for r in rows}):
+        for subset in ("reliable", "near"):
+            written.append(plot(rows, shape, args.normal, args.curvature, subset, args.out))
+    for path in written:
+        if path:
+            print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,38 @@
+#pragma once
+// The one neighbour sweep of the interface stages: a gather over the owned particles (the
+// solver's particle loop, physics/sweep.hpp). Each particle a accumulates a Sum over its
+// neighbours b and then stores its own result, so the loop runs in parallel without atomics
+// and gives the same result for any thread count.
+#include <cmath>
+#include <span>
+
+#include "core/types.hpp"
+#include "physics/sweep.hpp"
+
+namespace sphst {
+
+// For every owned particle a (in parallel): Sum sum = zero; unless active(a) is false,
+// pair(sum, a, b, r_ab, |r_ab|) for every neighbour b that `neighbours` reports (a itself
+// included); then store(a, sum). Neighbours is a CellGrid (after its build() order was applied
+// to the particles) or anything else with its for_each_neighbour(a, positions, fn(b, r_ab, r2)).
+template <int Dim, class Neighbours, class Sum, class Pair, class Store, class Active>
+void gather(const Neighbours& neighbours, std::span<const Vec<Dim>> positions, Index owned, const Sum& zero,
+            Pair&& pair, Store&& store, Active&& active) {
+  for_each_owned_particle(owned, [&](Index a) {
+    Sum sum = zero;
+    if (active(a))
+      neighbours.for_each_neighbour(a, positions, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+        pair(sum, a, b, r_ab, std::sqrt(r2));
+      });
+    store(a, sum);
+  });
+}
+
+// The same over every owned particle.
+template <int Dim, class Neighbours, class Sum, class Pair, class Store>
+void gather(const Neighbours& neighbours, std::span<const Vec<Dim>> positions, Index owned, const Sum& zero,
+            Pair&& pair, Store&& store) {
+  gather<Dim>(neighbours, positions, owned, zero, pair, store, [](Index) { return true; });
+}
+
+}  // namespace sphst

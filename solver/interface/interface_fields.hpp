@@ -1,0 +1,34 @@
+#pragma once
+// Per-particle interface geometry (FORMULATION.md §3), one array per quantity, indexed like the
+// particle arrays. Recomputed from the particles whenever it is needed (after a reorder), so it
+// is never reordered itself.
+#include <cstdint>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace sphst {
+
+template <int Dim>
+struct InterfaceFields {
+  std::vector<Real> volume;              // V_a = m_a / rho_a, used by every stage
+  std::vector<Real> color_smoothed;      // c~_a (R 4.9)
+  std::vector<Vec<Dim>> normal;          // n_a (R 4.8 or R 4.10): points into colour 1
+  std::vector<Real> normal_magnitude;    // |n_a|, the surface delta (R 3.6)
+  std::vector<std::uint8_t> reliable;    // N_a (R 4.13): 1 if |n_a| > eps, else 0
+  std::vector<Vec<Dim>> unit_normal;     // n^_a (R 4.14): n_a / |n_a| where reliable, else 0
+  std::vector<Real> kappa;               // curvature -div n^ (+1/R on a colour-1 disc); 0 where not reliable
+
+  void resize(Index n) {
+    const auto size = static_cast<std::size_t>(n);
+    volume.resize(size);
+    color_smoothed.resize(size);
+    normal.resize(size);
+    normal_magnitude.resize(size);
+    reliable.resize(size);
+    unit_normal.resize(size);
+    kappa.resize(size);
+  }
+};
+
+}  // namespace sphst

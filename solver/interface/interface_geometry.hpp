@@ -1,0 +1,27 @@
+#pragma once
+// Interface geometry of a scene (FORMULATION.md §3): the run-time choices of the scene (kernel,
+// per-stage hdx, normal and curvature forms, reliable_eps) dispatched once into the templated
+// stages of geometry_stages.hpp. The entry point for `sphst geometry` and for the time loop.
+#include "interface/interface_fields.hpp"
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+#include "scene/scene_config.hpp"
+
+namespace sphst {
+
+// Smoothing lengths of the two stages: h_normal = hdx_normal dx (colour, normal, delta) and
+// h_curvature = hdx_curvature dx.
+Real normal_stage_h(const SceneConfig& scene);
+Real curvature_stage_h(const SceneConfig& scene);
+
+// The larger support radius of the two stages: a cell grid serving them needs at least this.
+Real interface_support(const SceneConfig& scene);
+
+// Computes every field of `fields` (resized to the particles) for the owned particles, which
+// must be in the order of the last grid.build(). Throws std::invalid_argument if the grid's
+// support is smaller than interface_support(scene).
+template <int Dim>
+void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const CellGrid<Dim>& grid,
+                                InterfaceFields<Dim>& fields);
+
+}  // namespace sphst

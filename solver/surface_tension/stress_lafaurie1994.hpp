@@ -1,0 +1,42 @@
+#pragma once
+// Momentum-conserving capillary stress (Lafaurie et al. 1994; Morris 2000, R 4.19-4.22):
+// a = sigma sum_b m_b (S_a + S_b)/(rho_a rho_b) . grad_a W_ab with S = |n| (I - n^ n^) at
+// reliable particles and 0 elsewhere; stabilised, S* = S - I max(|n|) at every particle, which
+// adds the uniform positive pressure sigma max|n|. The pair sum uses the curvature stage's
+// kernel (the tensor's divergence is where the curvature enters). Pairwise antisymmetric:
+// total momentum is conserved to round-off; the pair force is not central, so angular momentum
+// is conserved only to discretisation error.
+#include <algorithm>
+
+#include "interface/gather.hpp"
+#include "interface/interface_geometry.hpp"
+#include "kernels/kernel.hpp"
+#include "surface_tension/surface_tension.hpp"
+#include "surface_tension/surface_tension_pairs.hpp"
+
+namespace sphst {
+
+template <int Dim>
+void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration) {
+  const Particles<Dim>& p = in.particles;
+  const InterfaceFields<Dim>& g = in.geometry;
+  Real offset = 0;  // max delta_s over the particles (a fixed-order reduction)
+  if (in.scene.physics.surface_tension.stabilised)
+    for (Index a = 0; a < p.owned; ++a) offset = std::max(offset, g.normal_magnitude[static_cast<std::size_t>(a)]);
+  auto stress = [&](std::size_t s) {
+    return capillary_stress<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset);
+  };
+  with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
+    gather<Dim>(
+        in.grid, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
+        [&](Vec<Dim>& sum, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
+          if (a == b) return;
+          const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
+          sum += stress_term<Dim>(in.sigma, p.mass[sb], stress(sa), stress(sb), p.density[sa], p.density[sb],
+                                  kernel.grad(r_ab, r));
+        },
+        [&](Index a, const Vec<Dim>& sum) { acceleration[static_cast<std::size_t>(a)] += sum; });
+  });
+}
+
+}  // namespace sphst

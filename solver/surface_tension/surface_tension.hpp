@@ -1,0 +1,45 @@
+#pragma once
+// Surface tension of a two-phase scene (FORMULATION.md §4): the model the scene names,
+// registered in surface_tension.cpp, each in its own file (csf_morris2000.hpp,
+// stress_lafaurie1994.hpp, singularity_free_morris2000.hpp). The interface geometry (colour,
+// normals, curvature, FORMULATION.md §3) is computed first; a model then adds its
+// acceleration and may replace the pressure the pressure force sees (p*). Called once per
+// evaluation (a function pointer per evaluation, never per pair).
+#include <span>
+#include <vector>
+
+#include "interface/interface_fields.hpp"
+#include "neighbours/cell_grid.hpp"
+#include "particles/particles.hpp"
+#include "scene/scene_config.hpp"
+
+namespace sphst {
+
+// What every model reads.
+template <int Dim>
+struct SurfaceTensionInputs {
+  const Particles<Dim>& particles;
+  const CellGrid<Dim>& grid;
+  const InterfaceFields<Dim>& geometry;
+  const SceneConfig& scene;
+  Real sigma;
+};
+
+// A registered model: its scene name and what it computes. force_pressure is null for models
+// that leave the pressure alone.
+template <int Dim>
+struct SurfaceTensionModelEntry {
+  const char* name;
+  void (*add_acceleration)(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration);
+  void (*force_pressure)(const SurfaceTensionInputs<Dim>& in, std::span<Real> pressure);
+};
+
+// The entry for a model (throws std::invalid_argument for none).
+template <int Dim>
+const SurfaceTensionModelEntry<Dim>& surface_tension_model(SurfaceTensionModel model);
+
+// Surface energy sigma sum_a V_a delta_s,a over owned particles (FORMULATION.md §2).
+template <int Dim>
+Real surface_energy(const Particles<Dim>& p, const InterfaceFields<Dim>& g, Real sigma);
+
+}  // namespace sphst

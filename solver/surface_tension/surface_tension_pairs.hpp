@@ -1,0 +1,52 @@
+#pragma once
+// The surface-tension formulas of Morris (2000) (FORMULATION.md §4), each once. Convention
+// (§3): n = grad c points into colour 1, kappa = -div n^ (+1/R on a colour-1 disc), so the
+// capillary force sigma kappa n points into the drop.
+#include "core/types.hpp"
+
+namespace sphst {
+
+// CSF acceleration, Morris 2000 (R 4.18): -(sigma/rho_a) (div n^)_a n_a = (sigma/rho_a) kappa_a n_a,
+// with the unnormalised n_a (its magnitude is the surface delta).
+template <int Dim>
+Vec<Dim> csf_acceleration(Real sigma, Real rho_a, Real kappa_a, const Vec<Dim>& n_a) {
+  return (sigma * kappa_a / rho_a) * n_a;
+}
+
+// Capillary stress S = delta_s (I - n^ (x) n^) (R 4.21), zero where the normal is not reliable,
+// minus I max(delta_s) in the stabilised form (R 4.22; `offset` = max delta_s, else 0).
+template <int Dim>
+Mat<Dim> capillary_stress(Real delta, const Vec<Dim>& unit_normal, bool reliable, Real offset) {
+  const Mat<Dim> S = reliable ? Mat<Dim>(delta * (Mat<Dim>::Identity() - unit_normal * unit_normal.transpose()))
+                              : Mat<Dim>::Zero();
+  return S - offset * Mat<Dim>::Identity();
+}
+
+// Momentum-conserving stress acceleration, Lafaurie et al. 1994 / Morris 2000 (R 4.20):
+// sigma m_b (S_a + S_b)/(rho_a rho_b) . grad_a W_ab, antisymmetric in the pair.
+template <int Dim>
+Vec<Dim> stress_term(Real sigma, Real m_b, const Mat<Dim>& S_a, const Mat<Dim>& S_b, Real rho_a, Real rho_b,
+                     const Vec<Dim>& grad_W) {
+  return (sigma * m_b / (rho_a * rho_b)) * ((S_a + S_b) * grad_W);
+}
+
+// Singularity-free pressure, Morris 2000 (R 4.24): p* = p - sigma kappa c.
+inline Real singularity_free_pressure(Real p, Real sigma, Real kappa, Real c) { return p - sigma * kappa * c; }
+
+// Difference-form curvature gradient term V_b (kappa_b - kappa_a) grad_a W_ab (for R 4.25).
+template <int Dim>
+Vec<Dim> curvature_gradient_term(Real V_b, Real kappa_a, Real kappa_b, const Vec<Dim>& grad_W) {
+  return (V_b * (kappa_b - kappa_a)) * grad_W;
+}
+
+// Singularity-free force per unit mass, Morris 2000 (R 4.25): -(sigma/rho_a) c_a grad kappa_a.
+template <int Dim>
+Vec<Dim> singularity_free_acceleration(Real sigma, Real rho_a, Real c_a, const Vec<Dim>& grad_kappa) {
+  return (-sigma * c_a / rho_a) * grad_kappa;
+}
+
+// Capillary time-step limit, Brackbill et al. 1992 Eq. 61 / Morris 2000 Eq. 28 (FORMULATION.md §5):
+// 0.25 sqrt(rho_avg h^3 / (2 pi sigma)).
+Real capillary_time_step_limit(Real h, Real rho_avg, Real sigma);
+
+}  // namespace sphst

@@ -1,0 +1,101 @@
+#include "static_interface.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "run/simulation.hpp"
+#include "scene/scene_document.hpp"
+#include "setup/make_particles.hpp"
+#include "surface_tension/surface_tension.hpp"
+
+namespace sphst::surface_tension_cases {
+
+std::string StaticInterfaceConfig::label() const {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s_hdx%.1f_n%.1f_k%.1f_%s_seed%u", std::string(kernel_name(kernel)).c_str(), hdx,
+                hdx_normal, hdx_curvature, surface_tension_model<2>(model).name, seed);
+  return text;
+}
+
+double StaticInterfaceResult::max_log10_ke_growth() const {
+  double worst = -1e300;
+  for (const auto& s : samples) worst = std::max(worst, s.log10_mean_ke - samples.front().log10_mean_ke);
+  return worst;
+}
+
+int StaticInterfaceResult::max_crossed() const {
+  int worst = 0;
+  for (const auto& s : samples) worst = std::max(worst, s.crossed);
+  return worst;
+}
+
+StaticInterfaceResult run_static_interface(const StaticInterfaceConfig& config) {
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
+  char text[256];
+  std::snprintf(text, sizeof text, "physics.surface_tension={model=\"%s\", sigma=%.17g}",
+                surface_tension_model<2>(config.model).name, config.sigma);
+  doc.apply_override(text);
+  doc.apply_override("discretization.kernel=\"" + std::string(kernel_name(config.kernel)) + "\"");
+  for (const auto& [key, value] : {std::pair{"discretization.hdx", config.hdx},
+                                   std::pair{"discretization.hdx_normal", config.hdx_normal},
+                                   std::pair{"discretization.hdx_curvature", config.hdx_curvature},
+                                   std::pair{"time.t_end", config.t_end}}) {
+    std::snprintf(text, sizeof text, "%s=%.17g", key, value);
+    doc.apply_override(text);
+  }
+  doc.apply_override("initial.velocity.seed=" + std::to_string(config.seed));
+  const SceneConfig scene = read_scene_config(doc);
+
+  Particles<2> particles = make_particles<2>(scene);
+  std::vector<Real> initial_y(particles.position.size());
+  for (std::size_t a = 0; a < initial_y.size(); ++a) initial_y[a] = particles.position[a][1];  // by original id
+  Simulation<2> sim(scene, std::move(particles));
+
+  const Real dx = scene.dx, lower = 0.25, upper = 0.75, margin = 1.5 * dx;
+  const Real capillary_speed = std::sqrt(config.sigma / (scene.phases[0].rho0 * dx));
+  StaticInterfaceResult result;
+  result.config = config;
+  auto record = [&](Real t) {
+    const Diagnostics d = sim.diagnostics();
+    const auto& p = sim.particles();
+    const auto& g = sim.rates().interface;
+    int crossed = 0;
+    Index diffuse = 0;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
+      const Real y = p.position[a][1];
+      const bool in_band = p.phase[a] == 1;
+      crossed += in_band ? (y < lower - margin || y > upper + margin) : (y > lower + margin && y < upper - margin);
+      diffuse += g.color_smoothed[a] > 0.05 && g.color_smoothed[a] < 0.95;
+    }
+    const Real interface_length = 2 * (scene.domain_max[0] - scene.domain_min[0]);
+    result.samples.push_back({t, std::log10(d.kinetic_energy / static_cast<Real>(p.owned)), d.max_speed / capillary_speed,
+                              d.kinetic_energy, d.compressional_energy, d.surface_energy, crossed,
+                              static_cast<Real>(diffuse) * dx * dx / interface_length});
+    return d;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  Diagnostics d = record(0);
+  const Real ke0 = d.kinetic_energy, c_max = sim.model().max_sound_speed();
+  Real t = 0;
+  while (t < config.t_end * (1 - 1e-12)) {
+    const Real dt = std::min(smallest_limit(sim.time_step_limits(d.max_speed)).dt, config.t_end - t);
+    sim.step(dt);
+    t += dt;
+    ++result.steps;
+    d = sim.diagnostics();
+    if (d.first_non_finite || d.kinetic_energy > scene.time.blowup_ke_factor * ke0 || d.max_speed > c_max) {
+      result.blown_up = true;
+      result.blow_up_reason = d.first_non_finite ? "non-finite" : d.max_speed > c_max ? "speed above c" : "KE runaway";
+      record(t);
+      break;
+    }
+    if (result.steps % config.record_every == 0) record(t);
+  }
+  if (!result.blown_up && result.samples.back().t < t) record(t);
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace sphst::surface_tension_cases

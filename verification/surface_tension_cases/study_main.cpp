@@ -1,0 +1,68 @@
+// The static-interface KE study (FORMULATION.md §6.1; issue: surface tension):
+//   static_interface_study OUT_DIR [--quick]
+// sweeps kernel x (hdx, per-stage hdx) x model x seed, writes OUT_DIR/static_interface_summary.csv
+// (one row per configuration) and OUT_DIR/static_interface_series.csv (the recorded samples).
+// --quick: quintic and cubic, hdx 1.5 and 1.0, one seed.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "static_interface.hpp"
+#include "surface_tension/surface_tension.hpp"
+
+using namespace sphst;
+using namespace sphst::surface_tension_cases;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: static_interface_study OUT_DIR [--quick]\n");
+    return 2;
+  }
+  const std::filesystem::path out = argv[1];
+  const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
+  std::filesystem::create_directories(out);
+  struct Stages { double hdx, normal, curvature; };
+  std::vector<KernelType> kernels = {KernelType::quintic, KernelType::cubic};
+  std::vector<Stages> stages = {{1.5, 1.5, 1.5}, {1.0, 1.0, 1.0}};
+  std::vector<unsigned> seeds = {1};
+  if (!quick) {
+    kernels.push_back(KernelType::wendland_c2);
+    kernels.push_back(KernelType::wendland_c4);
+    stages.push_back({1.0, 1.5, 1.0});  // (a) the report's set-up: larger h for the delta
+    stages.push_back({1.0, 1.0, 1.5});  // (b) larger h for the curvature
+    stages.push_back({1.5, 1.0, 1.0});  // (c) the report's code: smaller h for both
+    seeds = {1, 2, 3};
+  }
+  std::ofstream summary(out / "static_interface_summary.csv"), series(out / "static_interface_series.csv");
+  summary << "label,kernel,hdx,hdx_normal,hdx_curvature,model,seed,status,steps,wall_seconds,log10_ke_growth,"
+             "max_log10_ke_growth,max_crossed,final_max_speed_over_capillary,final_thickness\n";
+  series << "label,t,log10_mean_ke,max_speed_over_capillary,kinetic,compressional,surface,crossed,thickness\n";
+  for (KernelType kernel : kernels)
+    for (const Stages& s : stages)
+      for (SurfaceTensionModel model : {SurfaceTensionModel::csf, SurfaceTensionModel::stress, SurfaceTensionModel::singularity_free})
+        for (unsigned seed : seeds) {
+          StaticInterfaceConfig c;
+          c.kernel = kernel;
+          c.hdx = s.hdx;
+          c.hdx_normal = s.normal;
+          c.hdx_curvature = s.curvature;
+          c.model = model;
+          c.seed = seed;
+          const StaticInterfaceResult r = run_static_interface(c);
+          const auto& last = r.samples.back();
+          std::printf("%-48s %-9s t %.3f  dlog10KE %+.2f (max %+.2f)  crossed %d  vmax/vcap %.3f  thickness %.4f  %.0f s\n",
+                      c.label().c_str(), r.blown_up ? "BLOWN_UP" : "ok", last.t, r.log10_ke_growth(), r.max_log10_ke_growth(),
+                      r.max_crossed(), last.max_speed_over_capillary, last.thickness, r.wall_seconds);
+          std::fflush(stdout);
+          summary << c.label() << ',' << kernel_name(kernel) << ',' << s.hdx << ',' << s.normal << ',' << s.curvature << ','
+                  << surface_tension_model<2>(model).name << ',' << seed << ',' << (r.blown_up ? "blown_up" : "ok") << ',' << r.steps << ',' << r.wall_seconds << ','
+                  << r.log10_ke_growth() << ',' << r.max_log10_ke_growth() << ',' << r.max_crossed() << ','
+                  << last.max_speed_over_capillary << ',' << last.thickness << '\n';
+          for (const auto& x : r.samples)
+            series << c.label() << ',' << x.t << ',' << x.log10_mean_ke << ',' << x.max_speed_over_capillary << ','
+                   << x.kinetic << ',' << x.compressional << ',' << x.surface << ',' << x.crossed << ',' << x.thickness << '\n';
+        }
+  return 0;
+}

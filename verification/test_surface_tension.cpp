@@ -1,0 +1,240 @@
+// Surface-tension forces (FORMULATION.md §4) on static drops, from one evaluation with the EOS
+// pressure switched off (continuity density at rho0 gives p = 0 exactly), so the acceleration
+// is the surface tension's alone (for the singularity-free form including its p* part).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "flow_test_support.hpp"
+#include "interface/interface_geometry.hpp"
+#include "setup/make_particles.hpp"
+#include "surface_tension/surface_tension.hpp"
+#include "surface_tension/surface_tension_pairs.hpp"
+
+namespace sphst {
+namespace {
+
+constexpr Real eps = std::numeric_limits<Real>::epsilon();
+
+struct Drop {
+  Real radius = 0.25;
+  Vec<2> center = Vec<2>(0.5, 0.5);
+  Real jitter = 0;  // in units of dx
+};
+
+// A colour-1 disc in a periodic unit box on a cell-centred lattice (optionally jittered).
+SceneConfig drop_scene(SurfaceTensionModel model, Real dx, const Drop& drop) {
+  SceneConfig s = test::box_scene(2, 1.0, dx, KernelType::quintic, 1.5, true);
+  s.phases = {{"outer", 1.0, 20.0, 0.0}, {"drop", 1.0, 20.0, 0.0}};
+  s.physics.density = DensityForm::continuity;
+  s.physics.surface_tension = {model, 1.0, false};
+  RegionConfig disc;
+  disc.shape = RegionConfig::Shape::ball;
+  disc.center = {drop.center[0], drop.center[1], 0};
+  disc.radius = drop.radius;
+  disc.phase = 1;
+  s.regions = {disc};
+  s.interface.hdx_normal = s.interface.hdx_curvature = s.hdx;
+  return s;
+}
+
+Simulation<2> static_drop(const SceneConfig& scene, const Drop& drop) {
+  Particles<2> p = make_particles<2>(scene);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<Real> u(-drop.jitter * scene.dx, drop.jitter * scene.dx);
+  for (auto& x : p.position) x += Vec<2>(u(rng), u(rng));
+  return Simulation<2>(scene, std::move(p));
+}
+
+// sum m a over the particles selected by `where` (on the drop centre's frame).
+template <class Where>
+Vec<2> net_force(const Simulation<2>& sim, const Drop& drop, Where where) {
+  Vec<2> F = Vec<2>::Zero();
+  const auto& p = sim.particles();
+  for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
+    EXPECT_EQ(p.pressure[a], 0.0);
+    if (where(p.position[a] - drop.center)) F += p.mass[a] * sim.rates().acceleration[a];
+  }
+  return F;
+}
+
+class SurfaceTensionModels : public ::testing::TestWithParam<SurfaceTensionModel> {};
+
+// The force on the upper half of a static circle is 2 sigma towards the centre whatever R
+// (sigma/R times the chord 2R): it catches a wrong sign (-2 sigma) or factor. The tolerance,
+// 15 %, is the discretisation error allowed at R/h >= 11 (the curvature study measures the
+// averaged curvature to a few per cent there); a sign or factor-2 error is off by 100 %.
+TEST_P(SurfaceTensionModels, UpperHalfOfACircleIsPulledDownBy2Sigma) {
+  for (Real radius : {0.2, 0.3}) {
+    const Drop drop{radius};
+    const Simulation<2> sim = static_drop(drop_scene(GetParam(), 0.01, drop), drop);
+    const Vec<2> F = net_force(sim, drop, [](const Vec<2>& r) { return r[1] > 0; });
+    std::printf("R %.2f: F_upper = (%.4f, %.4f), expected (0, -2)\n", radius, F[0], F[1]);
+    EXPECT_NEAR(F[1], -2.0, 0.3) << "R " << radius;
+    EXPECT_NEAR(F[0], 0.0, 0.3) << "R " << radius;
+  }
+}
+
+// The net surface-tension force on a closed interface at rest vanishes: to round-off for the
+// stress form (pairwise antisymmetric: at most n_nb eps of the summed pair magnitudes, bounded
+// by N n_nb eps 2 sigma), to discretisation error for CSF and the singularity-free form. On an
+// off-centre lattice drop (R = 0.23 at (0.437, 0.561), no symmetry of the lattice to hide an
+// error) that error converges: below 1 % of the 2 sigma half-circle force and falling as dx
+// halves. On a jittered drop (+-0.1 dx) it does not: pointwise curvature noise grows as dx
+// falls at fixed h/dx (measured: CSF 1.8e-2, 1.0e-1, 1.5e-1 and singularity-free 0.17, 0.53,
+// 0.39 for dx = 0.02, 0.01, 0.005), so only the stress form is gated there, to round-off.
+TEST_P(SurfaceTensionModels, NetForceOnAClosedInterfaceVanishes) {
+  const SurfaceTensionModel model = GetParam();
+  Real previous = 0;
+  for (Real dx : {0.02, 0.01}) {
+    const Drop drop{0.23, Vec<2>(0.437, 0.561)};
+    const Simulation<2> sim = static_drop(drop_scene(model, dx, drop), drop);
+    const Real F = net_force(sim, drop, [](const Vec<2>&) { return true; }).norm();
+    std::printf("dx %.3f: |net force| = %.3e\n", dx, F);
+    if (model == SurfaceTensionModel::stress) {
+      EXPECT_LE(F, eps * static_cast<Real>(sim.particles().owned) * 100 * 2.0);
+    } else {
+      EXPECT_LE(F, 0.01 * 2.0);
+      if (previous > 0) EXPECT_LT(F, previous);
+    }
+    previous = F;
+  }
+  const Drop jittered{0.23, Vec<2>(0.437, 0.561), 0.1};
+  const Simulation<2> sim = static_drop(drop_scene(model, 0.01, jittered), jittered);
+  const Real F = net_force(sim, jittered, [](const Vec<2>&) { return true; }).norm();
+  std::printf("jittered, dx 0.01: |net force| = %.3e\n", F);
+  if (model == SurfaceTensionModel::stress) EXPECT_LE(F, eps * static_cast<Real>(sim.particles().owned) * 100 * 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SurfaceTensionModels,
+                         ::testing::Values(SurfaceTensionModel::csf, SurfaceTensionModel::stress,
+                                           SurfaceTensionModel::singularity_free),
+                         [](const auto& info) {
+                           switch (info.param) {
+                             case SurfaceTensionModel::csf: return std::string("csf");
+                             case SurfaceTensionModel::stress: return std::string("stress");
+                             default: return std::string("singularity_free");
+                           }
+                         });
+
+// The half-circle check must catch a broken force. Built through the library API (a scene
+// rejects a negative sigma): the registered CSF force with its sign flipped, and with a factor
+// of 2, computed on the same geometry; the 2 sigma criterion of the test above fails for both.
+bool upper_half_force_is_2_sigma(const SurfaceTensionModelEntry<2>& model, Real factor) {
+  const Drop drop{0.25};
+  const SceneConfig scene = drop_scene(SurfaceTensionModel::csf, 0.01, drop);
+  Simulation<2> sim = static_drop(scene, drop);  // sorted particles, density, geometry
+  const auto& p = sim.particles();
+  CellGrid<2> grid(make_domain<2>(scene), sim.model().support());
+  Particles<2> sorted = p;
+  ParticleReorderer<2>().apply(sorted, grid.build(sorted.position));
+  InterfaceFields<2> geometry;
+  compute_interface_geometry(scene, sorted, grid, geometry);
+  std::vector<Vec<2>> acceleration(static_cast<std::size_t>(sorted.size()), Vec<2>::Zero());
+  model.add_acceleration({sorted, grid, geometry, scene, factor * scene.physics.surface_tension.sigma}, acceleration);
+  Vec<2> F = Vec<2>::Zero();
+  for (std::size_t a = 0; a < acceleration.size(); ++a)
+    if (sorted.position[a][1] > drop.center[1]) F += sorted.mass[a] * acceleration[a];
+  return std::abs(F[1] + 2.0) <= 0.3 && std::abs(F[0]) <= 0.3;
+}
+
+TEST(SurfaceTension, TheHalfCircleCheckCatchesAWrongSignOrFactor) {
+  const SurfaceTensionModelEntry<2>& csf = surface_tension_model<2>(SurfaceTensionModel::csf);
+  EXPECT_TRUE(upper_half_force_is_2_sigma(csf, 1.0));
+  EXPECT_FALSE(upper_half_force_is_2_sigma(csf, -1.0));  // wrong sign
+  EXPECT_FALSE(upper_half_force_is_2_sigma(csf, 2.0));   // wrong factor
+  EXPECT_FALSE(upper_half_force_is_2_sigma(csf, 0.5));
+}
+
+// A square drop of colour 1 contracts towards a circle: its corners, at sqrt(2) times the
+// half-side from the centre, move inward, while with sigma -> 0 they stay (viscous, from rest;
+// t = 0.05 is several capillary times dx/sqrt(sigma/(rho dx)) = 4e-3 but short of an overshoot).
+TEST(SurfaceTension, ASquareDropContractsTowardsACircle) {
+  auto corner_radius = [](SurfaceTensionModel model, Real sigma) {
+    SceneConfig s = test::box_scene(2, 1.0, 0.025, KernelType::quintic, 1.5, true);
+    s.phases = {{"outer", 1.0, 20.0, 0.05}, {"drop", 1.0, 20.0, 0.05}};
+    s.physics.viscosity = ViscosityModel::morris;
+    s.physics.surface_tension = {model, sigma, false};
+    s.interface.hdx_normal = s.interface.hdx_curvature = s.hdx;
+    RegionConfig square;
+    square.min = {0.35, 0.35, 0};
+    square.max = {0.65, 0.65, 0};
+    square.phase = 1;
+    s.regions = {square};
+    Simulation<2> sim(s, make_particles<2>(s));
+    for (int step = 0; step < 125; ++step) sim.step(4e-4);  // below the sound (4.7e-4) and capillary (7.2e-4) limits
+    Real radius = 0;
+    const auto& p = sim.particles();
+    for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a)
+      if (p.phase[a] == 1) radius = std::max(radius, (p.position[a] - Vec<2>(0.5, 0.5)).norm());
+    return radius;
+  };
+  for (SurfaceTensionModel model : {SurfaceTensionModel::csf, SurfaceTensionModel::stress, SurfaceTensionModel::singularity_free}) {
+    const Real still = corner_radius(model, 1e-6), contracted = corner_radius(model, 1.0);
+    std::printf("model %d: corner radius %.4f with sigma = 1e-6, %.4f with sigma = 1 (initial 0.1945)\n",
+                static_cast<int>(model), still, contracted);
+    EXPECT_LT(contracted, still - 0.5 * 0.025) << static_cast<int>(model);  // inward by more than half a spacing
+  }
+}
+
+// The stress form keeps the total momentum to round-off while the flat interface of §6.1
+// evolves (periodic box, random velocities): per step |dP| <= n_nb eps dt sum_a m_a sum_b |a_ab|
+// + 2 eps sum m |v|, with the pair magnitudes |a_ab| <= m_b/(rho_a rho_b) (|p_a| + |p_b| +
+// sigma (|S_a| + |S_b|)) |grad W| recomputed by brute force each step.
+TEST(SurfaceTension, StressFormConservesMomentumToRoundOff) {
+  SceneConfig s = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.5, true);
+  s.domain_max[1] = 1.0;
+  s.phases = {{"outer", 1.0, 20.0, 0.0}, {"band", 1.0, 20.0, 0.0}};
+  s.physics.surface_tension = {SurfaceTensionModel::stress, 1.0, false};
+  s.interface.hdx_normal = s.interface.hdx_curvature = s.hdx;
+  RegionConfig band;
+  band.shape = RegionConfig::Shape::band;
+  band.axis = 1;
+  band.lower = 0.25;
+  band.upper = 0.75;
+  band.phase = 1;
+  s.regions = {band};
+  s.initial_velocity = {InitialVelocityConfig::Type::random, 0.05, 1};
+  Simulation<2> sim(s, make_particles<2>(s));
+  const Kernel<QuinticSpline, 2> kernel(s.h());
+  const Domain<2> domain = make_domain<2>(s);
+  const Vec<2> P0 = test::total_momentum(sim.particles());
+  const Real dt = 2e-4;
+  Real bound = 0;
+  for (int step = 0; step < 40; ++step) {
+    const auto& p = sim.particles();
+    const auto& g = sim.rates().interface;
+    Real magnitude = 0;
+    Index n_nb = 0;
+    for (Index a = 0; a < p.owned; ++a) {
+      const auto sa = static_cast<std::size_t>(a);
+      Index count = 0;
+      for_each_neighbour_brute_force<2>(a, p.position, domain, sim.model().support(), [&](Index b, const Vec<2>& r_ab, Real r2) {
+        const auto sb = static_cast<std::size_t>(b);
+        const Real S = capillary_stress<2>(g.normal_magnitude[sa], g.unit_normal[sa], g.reliable[sa], 0).norm() +
+                       capillary_stress<2>(g.normal_magnitude[sb], g.unit_normal[sb], g.reliable[sb], 0).norm();
+        magnitude += p.mass[sa] * p.mass[sb] / (p.density[sa] * p.density[sb]) *
+                     (std::abs(p.pressure[sa]) + std::abs(p.pressure[sb]) + S) * kernel.grad(r_ab, std::sqrt(r2)).norm();
+        ++count;
+      });
+      n_nb = std::max(n_nb, count);
+    }
+    bound += static_cast<Real>(n_nb) * eps * dt * magnitude + 2 * eps * test::momentum_magnitude(p);
+    sim.step(dt);
+    ASSERT_LE((test::total_momentum(sim.particles()) - P0).norm(), bound) << "step " << step;
+  }
+  std::printf("stress: |P - P0| = %.2e after 40 steps (bound %.2e, sum m|v| %.2e)\n",
+              (test::total_momentum(sim.particles()) - P0).norm(), bound, test::momentum_magnitude(sim.particles()));
+}
+
+TEST(SurfaceTension, CapillaryTimeStepOfSection5) {
+  // dx = 0.01, hdx 1.5, rho 1, sigma 1: 0.25 sqrt(h^3 / (2 pi)) = 1.8e-4 (FORMULATION.md §5).
+  EXPECT_NEAR(capillary_time_step_limit(0.015, 1.0, 1.0), 1.8e-4, 0.05e-4);
+  EXPECT_DOUBLE_EQ(capillary_time_step_limit(0.015, 1.0, 4.0), 0.5 * capillary_time_step_limit(0.015, 1.0, 1.0));
+}
+
+}  // namespace
+}  // namespace sphst
