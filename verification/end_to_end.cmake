@@ -33,7 +33,7 @@ set_tests_properties(e2e.csv_cloud_2d.rerun_identical PROPERTIES LABELS e2e FIXT
 # reason, and no output folder.
 function(sphst_expect_scene_error name key regex)
   add_test(NAME e2e.bad_scene.${name}
-           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSCENE=${FLAT_SCENE}
+           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSUBCOMMAND=run -DSCENE=${FLAT_SCENE}
                    -DOUT=${E2E_DIR}/bad_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_scene_error.cmake)
   set_tests_properties(e2e.bad_scene.${name} PROPERTIES LABELS e2e)

@@ -36,9 +36,9 @@ set_tests_properties(e2e.geometry_disc.refuses_to_overwrite PROPERTIES LABELS e2
 
 function(sphst_expect_geometry_error name key regex)
   add_test(NAME e2e.geometry_bad_scene.${name}
-           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSCENE=${GEOMETRY_DISC_SCENE}
+           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSUBCOMMAND=geometry -DSCENE=${GEOMETRY_DISC_SCENE}
                    -DOUT=${GEOMETRY_E2E_DIR}/geometry_bad_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_geometry_error.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_scene_error.cmake)
   set_tests_properties(e2e.geometry_bad_scene.${name} PROPERTIES LABELS e2e)
 endfunction()
 sphst_expect_geometry_error(curvature_form interface.curvature "got \"mean\"" "interface.curvature=\"mean\"")

@@ -11,7 +11,7 @@
 
 #include "interface/geometry_csv.hpp"
 #include "interface/interface_geometry.hpp"
-#include "run/simulation.hpp"  // make_domain
+#include "setup/scene_domain.hpp"
 #include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"

@@ -24,7 +24,8 @@ Vec<Dim> difference_gradient_term(Real V_b, Real f_a, Real f_b, const Vec<Dim>& 
   return (V_b * (f_b - f_a)) * grad_W;
 }
 
-// Bonet & Lok 1999 gradient correction: V_b grad_a W_ab (x) r_ba, summed to L_a^-1.
+// Bonet & Lok 1999 gradient correction (Comput. Methods Appl. Mech. Engrg. 180:97): the term
+// V_b grad_a W_ab (x) r_ba of L_a^-1.
 template <int Dim>
 Mat<Dim> bonet_lok_inverse_term(Real V_b, const Vec<Dim>& grad_W, const Vec<Dim>& r_ab) {
   return (-V_b) * grad_W * r_ab.transpose();

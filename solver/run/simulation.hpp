@@ -15,19 +15,9 @@
 #include "run/diagnostics.hpp"
 #include "run/stage_timers.hpp"
 #include "scene/scene_config.hpp"
+#include "setup/scene_domain.hpp"
 
 namespace sphst {
-
-template <int Dim>
-Domain<Dim> make_domain(const SceneConfig& scene) {
-  Domain<Dim> d;
-  for (int k = 0; k < Dim; ++k) {
-    d.min[k] = scene.domain_min[k];
-    d.max[k] = scene.domain_max[k];
-    d.periodic[k] = scene.periodic[k];
-  }
-  return d;
-}
 
 template <int Dim>
 class Simulation {

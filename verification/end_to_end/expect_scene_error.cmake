@@ -1,7 +1,8 @@
-# Runs sphst on a scene with one --set override that makes it invalid, and checks that it
-# fails with exit code 2, names the scene file, the key and the reason, and writes nothing.
+# Runs `sphst SUBCOMMAND` (run or geometry) on a scene with one --set override that makes it
+# invalid, and checks that it fails with exit code 2, names the scene file, the key and the
+# reason, and writes nothing.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SPHST} run ${SCENE} --out ${OUT} --set ${SET}
+execute_process(COMMAND ${SPHST} ${SUBCOMMAND} ${SCENE} --out ${OUT} --set ${SET}
                 RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT code EQUAL 2)
   message(FATAL_ERROR "expected exit code 2, got ${code}: ${err}")
