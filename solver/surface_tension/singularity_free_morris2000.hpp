@@ -9,6 +9,7 @@
 // it (summing over reliable neighbours only halves the force; the half-circle test shows it).
 // The reported pressure stays the EOS pressure p.
 #include "interface/gather.hpp"
+#include "interface/geometry_pairs.hpp"
 #include "interface/interface_geometry.hpp"
 #include "kernels/kernel.hpp"
 #include "physics/sweep.hpp"
@@ -36,7 +37,7 @@ void add_singularity_free_acceleration(const SurfaceTensionInputs<Dim>& in, std:
         in.grid, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
         [&](Vec<Dim>& grad_kappa, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
           const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-          grad_kappa += curvature_gradient_term<Dim>(g.volume[sb], g.kappa[sa], g.kappa[sb], kernel.grad(r_ab, r));
+          grad_kappa += difference_gradient_term<Dim>(g.volume[sb], g.kappa[sa], g.kappa[sb], kernel.grad(r_ab, r));
         },
         [&](Index a, const Vec<Dim>& grad_kappa) {
           const auto s = static_cast<std::size_t>(a);

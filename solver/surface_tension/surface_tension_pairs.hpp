@@ -33,12 +33,6 @@ Vec<Dim> stress_term(Real sigma, Real m_b, const Mat<Dim>& S_a, const Mat<Dim>& 
 // Singularity-free pressure, Morris 2000 (R 4.24): p* = p - sigma kappa c.
 inline Real singularity_free_pressure(Real p, Real sigma, Real kappa, Real c) { return p - sigma * kappa * c; }
 
-// Difference-form curvature gradient term V_b (kappa_b - kappa_a) grad_a W_ab (for R 4.25).
-template <int Dim>
-Vec<Dim> curvature_gradient_term(Real V_b, Real kappa_a, Real kappa_b, const Vec<Dim>& grad_W) {
-  return (V_b * (kappa_b - kappa_a)) * grad_W;
-}
-
 // Singularity-free force per unit mass, Morris 2000 (R 4.25): -(sigma/rho_a) c_a grad kappa_a.
 template <int Dim>
 Vec<Dim> singularity_free_acceleration(Real sigma, Real rho_a, Real c_a, const Vec<Dim>& grad_kappa) {
