@@ -30,13 +30,16 @@ add_test(NAME e2e.csv_cloud_2d.rerun_identical
 set_tests_properties(e2e.csv_cloud_2d.rerun_identical PROPERTIES LABELS e2e FIXTURES_REQUIRED csv_cloud_2d_rerun)
 
 # Bad input stops the program with exit code 2, a message naming the file, the key and the
-# reason, and no output folder.
-function(sphst_expect_scene_error name key regex)
-  add_test(NAME e2e.bad_scene.${name}
-           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSUBCOMMAND=run -DSCENE=${FLAT_SCENE}
-                   -DOUT=${E2E_DIR}/bad_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
+# reason, and no output: sphst_expect_error(NAME SUBCOMMAND SCENE KEY EXPECTED OVERRIDE).
+function(sphst_expect_error name subcommand scene key regex)
+  add_test(NAME e2e.bad_${subcommand}.${name}
+           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSUBCOMMAND=${subcommand} -DSCENE=${scene}
+                   -DOUT=${E2E_DIR}/bad_${subcommand}_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_scene_error.cmake)
-  set_tests_properties(e2e.bad_scene.${name} PROPERTIES LABELS e2e)
+  set_tests_properties(e2e.bad_${subcommand}.${name} PROPERTIES LABELS e2e)
+endfunction()
+function(sphst_expect_scene_error name key regex)
+  sphst_expect_error(${name} run ${FLAT_SCENE} ${key} "${regex}" "${ARGN}")
 endfunction()
 sphst_expect_scene_error(negative_dx discretization.dx "must be > 0" discretization.dx=-0.01)
 sphst_expect_scene_error(zero_hdx discretization.hdx "must be > 0" discretization.hdx=0)

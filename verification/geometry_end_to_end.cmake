@@ -34,13 +34,6 @@ add_test(NAME e2e.geometry_disc.refuses_to_overwrite
 set_tests_properties(e2e.geometry_disc.refuses_to_overwrite PROPERTIES LABELS e2e FIXTURES_REQUIRED geometry_disc
                      PASS_REGULAR_EXPRESSION "geometry.csv exists \\(pass --overwrite to replace it\\)")
 
-function(sphst_expect_geometry_error name key regex)
-  add_test(NAME e2e.geometry_bad_scene.${name}
-           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> -DSUBCOMMAND=geometry -DSCENE=${GEOMETRY_DISC_SCENE}
-                   -DOUT=${GEOMETRY_E2E_DIR}/geometry_bad_${name} "-DSET=${ARGN}" "-DEXPECT=${regex}" -DKEY=${key}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_scene_error.cmake)
-  set_tests_properties(e2e.geometry_bad_scene.${name} PROPERTIES LABELS e2e)
-endfunction()
-sphst_expect_geometry_error(curvature_form interface.curvature "got \"mean\"" "interface.curvature=\"mean\"")
-sphst_expect_geometry_error(reliable_eps interface.reliable_eps "must be > 0" interface.reliable_eps=0)
-sphst_expect_geometry_error(hdx_curvature discretization.hdx_curvature "must be > 0" discretization.hdx_curvature=-1)
+sphst_expect_error(curvature_form geometry ${GEOMETRY_DISC_SCENE} interface.curvature "got \"mean\"" "interface.curvature=\"mean\"")
+sphst_expect_error(reliable_eps geometry ${GEOMETRY_DISC_SCENE} interface.reliable_eps "must be > 0" interface.reliable_eps=0)
+sphst_expect_error(hdx_curvature geometry ${GEOMETRY_DISC_SCENE} discretization.hdx_curvature "must be > 0" discretization.hdx_curvature=-1)

@@ -216,17 +216,32 @@ Domain<Dim> open_unit_box() {
   return d;  // periodic on no axis
 }
 
+// The difference-form gradient of the linear field f on particles p (sorted by the returned
+// grid), with the volumes V = m (unit density), optionally Bonet-Lok corrected.
+template <int Dim, class K>
+struct LinearFieldGradient {
+  CellGrid<Dim> grid;
+  LinearField<Dim> f;
+  std::vector<Real> volume, field;
+  std::vector<Vec<Dim>> gradient;
+};
+
+template <int Dim, class K>
+LinearFieldGradient<Dim, K> linear_field_gradient(Particles<Dim>& p, const K& kernel, bool bonet_lok_corrected) {
+  LinearFieldGradient<Dim, K> out{CellGrid<Dim>(open_unit_box<Dim>(), kernel.support()), {}, {}, {}, {}};
+  ParticleReorderer<Dim>().apply(p, out.grid.build(p.position));
+  out.volume = p.mass;
+  for (const auto& x : p.position) out.field.push_back(out.f(x));
+  out.gradient.resize(p.position.size());
+  difference_gradient(p, out.grid, kernel, std::span<const Real>(out.volume), std::span<const Real>(out.field),
+                      std::span<Vec<Dim>>(out.gradient), bonet_lok_corrected);
+  return out;
+}
+
 template <int Dim, class K>
 void check_uncorrected_gradient_is_moment_matrix(const K& kernel, Real dx, const std::string& key) {
   Particles<Dim> p = open_lattice<Dim>(dx, 0, 0);
-  CellGrid<Dim> grid(open_unit_box<Dim>(), kernel.support());
-  ParticleReorderer<Dim>().apply(p, grid.build(p.position));
-  const LinearField<Dim> f;
-  std::vector<Real> volume(p.mass), field;
-  for (const auto& x : p.position) field.push_back(f(x));
-  std::vector<Vec<Dim>> gradient(p.position.size());
-  difference_gradient(p, grid, kernel, std::span<const Real>(volume), std::span<const Real>(field),
-                      std::span<Vec<Dim>>(gradient));
+  auto [grid, f, volume, field, gradient] = linear_field_gradient<Dim>(p, kernel, false);
   Index interior = 0;
   Real m_minus_1 = 0;
   for (Index a = 0; a < p.owned; ++a) {
@@ -261,14 +276,7 @@ void check_uncorrected_gradient_is_moment_matrix(const K& kernel, Real dx, const
 template <int Dim, class K>
 void check_bonet_lok_gradient_is_exact(const K& kernel, Real dx, Real jitter, const std::string& key) {
   Particles<Dim> p = open_lattice<Dim>(dx, jitter, 99);
-  CellGrid<Dim> grid(open_unit_box<Dim>(), kernel.support());
-  ParticleReorderer<Dim>().apply(p, grid.build(p.position));
-  const LinearField<Dim> f;
-  std::vector<Real> volume(p.mass), field;
-  for (const auto& x : p.position) field.push_back(f(x));
-  std::vector<Vec<Dim>> gradient(p.position.size());
-  difference_gradient(p, grid, kernel, std::span<const Real>(volume), std::span<const Real>(field),
-                      std::span<Vec<Dim>>(gradient), true);
+  auto [grid, f, volume, field, gradient] = linear_field_gradient<Dim>(p, kernel, true);
   const Real u = unit_roundoff, exact_positions = jitter == 0 ? 0 : u;
   Real worst = 0, worst_ratio = 0;
   for (Index a = 0; a < p.owned; ++a) {

@@ -33,13 +33,13 @@ class FluidModel {
  public:
   explicit FluidModel(const SceneConfig& scene);
 
-  const PhysicsConfig& physics() const { return physics_; }
+  const PhysicsConfig& physics() const { return scene_.physics; }
   const EquationOfState& eos() const { return eos_; }
   Real h() const { return h_; }
   Real support() const { return support_; }
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }
-  bool has_surface_tension() const { return physics_.surface_tension.model != SurfaceTensionModel::none; }
+  bool has_surface_tension() const { return scene_.physics.surface_tension.model != SurfaceTensionModel::none; }
   // Capillary limit (FORMULATION.md §5) with rho_avg the mean of the two phases' rho0; unbounded
   // without surface tension.
   Real capillary_time_step() const;
@@ -58,7 +58,6 @@ class FluidModel {
 
  private:
   SceneConfig scene_;
-  PhysicsConfig physics_;
   EquationOfState eos_;
   KernelType kernel_;
   Real h_, support_, c_max_ = 0, nu_max_ = 0;

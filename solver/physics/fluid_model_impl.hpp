@@ -126,8 +126,8 @@ void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
 
 template <int Dim>
 FluidModel<Dim>::FluidModel(const SceneConfig& scene)
-    : scene_(scene), physics_(scene.physics), kernel_(scene.kernel), h_(scene.h()) {
-  eos_.type = physics_.eos;
+    : scene_(scene), kernel_(scene.kernel), h_(scene.h()) {
+  eos_.type = scene_.physics.eos;
   for (const PhaseConfig& phase : scene.phases) {
     eos_.rho0.push_back(phase.rho0);
     eos_.c.push_back(phase.c);
@@ -135,7 +135,7 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene)
     mu_.push_back(phase.mu);
     c_.push_back(phase.c);
     c_max_ = std::max(c_max_, phase.c);
-    if (physics_.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
+    if (scene_.physics.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
   }
   support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
   if (has_surface_tension()) support_ = std::max(support_, interface_support(scene));
@@ -145,27 +145,27 @@ template <int Dim>
 Real FluidModel<Dim>::capillary_time_step() const {
   if (!has_surface_tension()) return std::numeric_limits<Real>::infinity();
   const Real rho_avg = 0.5 * (eos_.rho0[0] + eos_.rho0[1]);
-  return capillary_time_step_limit(h_, rho_avg, physics_.surface_tension.sigma);
+  return capillary_time_step_limit(h_, rho_avg, scene_.physics.surface_tension.sigma);
 }
 
 template <int Dim>
 Real FluidModel<Dim>::surface_energy(const Particles<Dim>& p, const Rates<Dim>& rates) const {
-  return has_surface_tension() ? sphst::surface_energy(p, rates.interface, physics_.surface_tension.sigma) : 0;
+  return has_surface_tension() ? sphst::surface_energy(p, rates.interface, scene_.physics.surface_tension.sigma) : 0;
 }
 
 template <int Dim>
 void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
   const auto n = static_cast<std::size_t>(p.size());
   rates.acceleration.assign(n, Vec<Dim>::Zero());
-  if (physics_.density == DensityForm::continuity) rates.density_rate.assign(n, 0);
-  if (physics_.xsph > 0) rates.xsph_velocity.assign(n, Vec<Dim>::Zero());
-  if (physics_.thermal_energy) {
+  if (scene_.physics.density == DensityForm::continuity) rates.density_rate.assign(n, 0);
+  if (scene_.physics.xsph > 0) rates.xsph_velocity.assign(n, Vec<Dim>::Zero());
+  if (scene_.physics.thermal_energy) {
     rates.energy_rate.assign(n, 0);
     if (p.internal_energy.empty()) p.internal_energy.assign(n, 0);
   }
   if (has_surface_tension()) {
     rates.interface.resize(p.size());
-    if (surface_tension_model<Dim>(physics_.surface_tension.model).force_pressure) rates.force_pressure.assign(n, 0);
+    if (surface_tension_model<Dim>(scene_.physics.surface_tension.model).force_pressure) rates.force_pressure.assign(n, 0);
   }
 }
 
@@ -173,7 +173,7 @@ template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rates<Dim>& rates,
                                StageTimers& timers) const {
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
-    if (physics_.density == DensityForm::summation)
+    if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, grid, p); });
     if (has_surface_tension())
       timers.time("interface", [&] { compute_interface_geometry(scene_, p, grid, rates.interface); });
@@ -184,19 +184,19 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rat
       });
     });
     const SurfaceTensionModelEntry<Dim>* surface_tension =
-        has_surface_tension() ? &surface_tension_model<Dim>(physics_.surface_tension.model) : nullptr;
-    const SurfaceTensionInputs<Dim> st_inputs{p, grid, rates.interface, scene_, physics_.surface_tension.sigma};
+        has_surface_tension() ? &surface_tension_model<Dim>(scene_.physics.surface_tension.model) : nullptr;
+    const SurfaceTensionInputs<Dim> st_inputs{p, grid, rates.interface, scene_, scene_.physics.surface_tension.sigma};
     if (surface_tension && surface_tension->force_pressure)
       timers.time("surface_tension", [&] { surface_tension->force_pressure(st_inputs, rates.force_pressure); });
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
                                                                           : std::span<const Real>(rates.force_pressure);
-      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, physics_.artificial_alpha};
-      fluid_detail::with_force_terms(physics_, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
+      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha};
+      fluid_detail::with_force_terms(scene_.physics, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
         fluid_detail::force_sweep<P, V, Continuity>(kernel, grid, in, rates);
       });
-      if (physics_.xsph > 0) fluid_detail::xsph_sweep(kernel, grid, p, physics_.xsph, rates);
-      if (physics_.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, grid, p, rates);
+      if (scene_.physics.xsph > 0) fluid_detail::xsph_sweep(kernel, grid, p, scene_.physics.xsph, rates);
+      if (scene_.physics.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, grid, p, rates);
     });
     if (surface_tension)
       timers.time("surface_tension", [&] { surface_tension->add_acceleration(st_inputs, rates.acceleration); });
