@@ -169,10 +169,12 @@ bool upper_half_force_is_2_sigma(const SurfaceTensionModelEntry<2>& model, Real 
   CellGrid<2> grid(make_domain<2>(scene), sim.model().support());
   Particles<2> sorted = p;
   ParticleReorderer<2>().apply(sorted, grid.build(sorted.position));
+  NeighbourList<2> neighbours;
+  neighbours.build(grid, sorted.position, sorted.owned);
   InterfaceFields<2> geometry;
   compute_interface_geometry(scene, sorted, grid, geometry);
   std::vector<Vec<2>> acceleration(static_cast<std::size_t>(sorted.size()), Vec<2>::Zero());
-  model.add_acceleration({sorted, grid, geometry, scene, factor * scene.physics.surface_tension.sigma}, acceleration);
+  model.add_acceleration({sorted, neighbours, geometry, scene, factor * scene.physics.surface_tension.sigma}, acceleration);
   Vec<2> F = Vec<2>::Zero();
   for (std::size_t a = 0; a < acceleration.size(); ++a)
     if (sorted.position[a][1] > drop.center[1]) F += sorted.mass[a] * acceleration[a];
@@ -335,8 +337,10 @@ TEST(SurfaceTension, CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce) {
       const auto& p = sim.particles();
       const auto order = grid.build(p.position);  // the simulation's own cell order
       EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));
+      NeighbourList<2> neighbours;
+      neighbours.build(grid, p.position, p.owned);
       std::vector<Vec<2>> acc(order.size(), Vec<2>::Zero());
-      surface_tension_model<2>(model).add_acceleration({p, grid, sim.rates().interface, s, 1.0}, acc);
+      surface_tension_model<2>(model).add_acceleration({p, neighbours, sim.rates().interface, s, 1.0}, acc);
       Vec<2> F = Vec<2>::Zero();
       Real squares = 0, magnitude = 0;
       const std::span<const Real> pressure = sim.rates().force_pressure.empty() ? std::span<const Real>(p.pressure)

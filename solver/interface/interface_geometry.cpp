@@ -17,18 +17,38 @@ Real interface_support(const SceneConfig& scene) {
                   with_kernel<2>(scene.kernel, curvature_stage_h(scene), support));
 }
 
+namespace {
+
+template <int Dim, class Neighbours>
+void scene_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const Neighbours& neighbours,
+                              InterfaceFields<Dim>& fields) {
+  with_kernel<Dim>(scene.kernel, normal_stage_h(scene), [&](const auto& kernel_normal) {
+    const std::decay_t<decltype(kernel_normal)> kernel_curvature(curvature_stage_h(scene));
+    compute_interface_geometry(particles, neighbours, kernel_normal, kernel_curvature, scene.interface, fields);
+  });
+}
+
+}  // namespace
+
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const CellGrid<Dim>& grid,
                                 InterfaceFields<Dim>& fields) {
-  with_kernel<Dim>(scene.kernel, normal_stage_h(scene), [&](const auto& kernel_normal) {
-    const std::decay_t<decltype(kernel_normal)> kernel_curvature(curvature_stage_h(scene));
-    compute_interface_geometry(particles, grid, kernel_normal, kernel_curvature, scene.interface, fields);
-  });
+  scene_interface_geometry(scene, particles, grid, fields);
+}
+
+template <int Dim>
+void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles,
+                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields) {
+  scene_interface_geometry(scene, particles, neighbours, fields);
 }
 
 template void compute_interface_geometry<2>(const SceneConfig&, const Particles<2>&, const CellGrid<2>&,
                                             InterfaceFields<2>&);
 template void compute_interface_geometry<3>(const SceneConfig&, const Particles<3>&, const CellGrid<3>&,
+                                            InterfaceFields<3>&);
+template void compute_interface_geometry<2>(const SceneConfig&, const Particles<2>&, const NeighbourList<2>&,
+                                            InterfaceFields<2>&);
+template void compute_interface_geometry<3>(const SceneConfig&, const Particles<3>&, const NeighbourList<3>&,
                                             InterfaceFields<3>&);
 
 }  // namespace sphst

@@ -4,6 +4,7 @@
 // stages of geometry_stages.hpp. The entry point for `sphst geometry` and for the time loop.
 #include "interface/interface_fields.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "scene/scene_config.hpp"
 
@@ -18,10 +19,14 @@ Real curvature_stage_h(const SceneConfig& scene);
 Real interface_support(const SceneConfig& scene);
 
 // Computes every field of `fields` (resized to the particles) for the owned particles, which
-// must be in the order of the last grid.build(). Throws std::invalid_argument if the grid's
-// support is smaller than interface_support(scene).
+// must be in the order of the last grid.build() (the grid's, or the one the list was built
+// from). Throws std::invalid_argument if the search radius is smaller than
+// interface_support(scene).
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const CellGrid<Dim>& grid,
                                 InterfaceFields<Dim>& fields);
+template <int Dim>
+void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles,
+                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields);
 
 }  // namespace sphst

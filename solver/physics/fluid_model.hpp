@@ -10,7 +10,7 @@
 
 #include "interface/interface_fields.hpp"
 #include "surface_tension/surface_tension.hpp"
-#include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/equation_of_state.hpp"
 #include "run/stage_timers.hpp"
@@ -53,9 +53,9 @@ class FluidModel {
   // Sizes the rate arrays and the particles' optional arrays this model uses.
   void allocate(Particles<Dim>& particles, Rates<Dim>& rates) const;
 
-  // Density (summation), pressure (EOS) and every selected rate at the current state. The
-  // particles must be sorted by the grid's last build.
-  void evaluate(Particles<Dim>& particles, const CellGrid<Dim>& grid, Rates<Dim>& rates, StageTimers& timers) const;
+  // Density (summation), pressure (EOS) and every selected rate at the current state, over the
+  // pairs of `neighbours` (built on the current, cell-sorted positions with support()).
+  void evaluate(Particles<Dim>& particles, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates, StageTimers& timers) const;
 
   // Sum of m u(rho) over owned particles (storage order).
   Real compressional_energy(const Particles<Dim>& particles) const;

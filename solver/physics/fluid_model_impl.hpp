@@ -29,7 +29,7 @@ struct ForceInputs {
 
 // The fused pressure + viscosity (+ continuity) sweep: one gather loop over neighbour pairs.
 template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, int Dim>
-void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInputs<Dim>& in, Rates<Dim>& out) {
+void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
   const Particles<Dim>& p = in.p;
   const Real eta2 = 0.01 * in.h * in.h;
   for_each_owned_particle(p.owned, [&](Index a) {
@@ -40,7 +40,7 @@ void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInp
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
     Vec<Dim> acc = Vec<Dim>::Zero();
     Real drho = 0;
-    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       const Vec<Dim> grad_W = kernel.grad(r_ab, std::sqrt(r2));
@@ -66,10 +66,10 @@ void force_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const ForceInp
 }
 
 template <class Kernel, int Dim>
-void density_summation_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, Particles<Dim>& p) {
+void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, Particles<Dim>& p) {
   for_each_owned_particle(p.owned, [&](Index a) {
     Real rho = 0;
-    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
+    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
       rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(std::sqrt(r2)));
     });
     p.density[static_cast<std::size_t>(a)] = rho;
@@ -77,11 +77,11 @@ void density_summation_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, Pa
 }
 
 template <class Kernel, int Dim>
-void xsph_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
+void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> dv = Vec<Dim>::Zero();
-    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
+    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
       const auto sb = static_cast<std::size_t>(b);
       dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb],
                            kernel.W(std::sqrt(r2)));
@@ -91,11 +91,11 @@ void xsph_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles
 }
 
 template <class Kernel, int Dim>
-void thermal_energy_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles<Dim>& p, Rates<Dim>& out) {
+void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Real du = 0;
-    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       du += thermal_energy_term<Dim>(p.mass[sb], p.pressure[sa], p.pressure[sb], p.density[sa], p.density[sb],
@@ -109,13 +109,13 @@ void thermal_energy_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const
 // loop, the phase-difference normal sum_b V_b [phase_b != phase_a] grad W_ab, reliable where
 // |n| h > eps.
 template <class Kernel, int Dim>
-void shifting_sweep(const Kernel& kernel, const CellGrid<Dim>& grid, const Particles<Dim>& p, Real A, Real h, Real dx,
+void shifting_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real A, Real h, Real dx,
                     Real reliable_eps, Rates<Dim>& out) {
   const Real W_dx = kernel.W(dx);
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> grad_C = Vec<Dim>::Zero(), n = Vec<Dim>::Zero();
-    grid.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       const Real r = std::sqrt(r2), V_b = p.mass[sb] / p.density[sb];
@@ -200,20 +200,20 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
 }
 
 template <int Dim>
-void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rates<Dim>& rates,
+void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
                                StageTimers& timers) const {
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
-      timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, grid, p); });
+      timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, neighbours, p); });
     if (has_surface_tension())
-      timers.time("interface", [&] { compute_interface_geometry(scene_, p, grid, rates.interface); });
+      timers.time("interface", [&] { compute_interface_geometry(scene_, p, neighbours, rates.interface); });
     timers.time("pressure", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
         p.pressure[s] = eos_.pressure(p.phase[s], p.density[s]);
       });
     });
-    const SurfaceTensionInputs<Dim> st_inputs{p, grid, rates.interface, scene_, scene_.physics.surface_tension.sigma};
+    const SurfaceTensionInputs<Dim> st_inputs{p, neighbours, rates.interface, scene_, scene_.physics.surface_tension.sigma};
     if (surface_tension_ && surface_tension_->force_pressure)
       timers.time("surface_tension", [&] { surface_tension_->force_pressure(st_inputs, rates.force_pressure); });
     timers.time("forces", [&] {
@@ -221,14 +221,14 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const CellGrid<Dim>& grid, Rat
                                                                           : std::span<const Real>(rates.force_pressure);
       const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha};
       fluid_detail::with_force_terms(scene_.physics, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
-        fluid_detail::force_sweep<P, V, Continuity>(kernel, grid, in, rates);
+        fluid_detail::force_sweep<P, V, Continuity>(kernel, neighbours, in, rates);
       });
-      if (scene_.physics.xsph > 0) fluid_detail::xsph_sweep(kernel, grid, p, scene_.physics.xsph, rates);
-      if (scene_.physics.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, grid, p, rates);
+      if (scene_.physics.xsph > 0) fluid_detail::xsph_sweep(kernel, neighbours, p, scene_.physics.xsph, rates);
+      if (scene_.physics.thermal_energy) fluid_detail::thermal_energy_sweep(kernel, neighbours, p, rates);
     });
     if (scene_.physics.shifting > 0)
       timers.time("shifting", [&] {
-        fluid_detail::shifting_sweep(kernel, grid, p, scene_.physics.shifting, h_, scene_.dx,
+        fluid_detail::shifting_sweep(kernel, neighbours, p, scene_.physics.shifting, h_, scene_.dx,
                                      scene_.interface.reliable_eps, rates);
       });
     if (surface_tension_)

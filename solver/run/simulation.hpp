@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/fluid_model.hpp"
 #include "physics/sweep.hpp"
@@ -75,8 +76,11 @@ class Simulation {
 
  private:
   void evaluate() {
-    timers_.time("neighbour_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
-    model_.evaluate(particles_, grid_, rates_, timers_);
+    timers_.time("neighbour_build", [&] {
+      reorder_.apply(particles_, grid_.build(particles_.position));
+      neighbours_.build(grid_, particles_.position, particles_.owned);
+    });
+    model_.evaluate(particles_, neighbours_, rates_, timers_);
   }
 
   // Kick-drift-kick velocity Verlet (symplectic for conservative forces), one evaluation per
@@ -157,6 +161,7 @@ class Simulation {
   Domain<Dim> domain_;
   FluidModel<Dim> model_;
   CellGrid<Dim> grid_;
+  NeighbourList<Dim> neighbours_;
   Particles<Dim> particles_;
   ParticleReorderer<Dim> reorder_;
   Rates<Dim> rates_;

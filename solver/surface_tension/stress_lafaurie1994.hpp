@@ -28,7 +28,7 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<
   };
   with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
     gather<Dim>(
-        in.grid, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
+        in.neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
         [&](Vec<Dim>& sum, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
           if (a == b) return;
           const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);

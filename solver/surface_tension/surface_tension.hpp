@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "interface/interface_fields.hpp"
-#include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "scene/scene_config.hpp"
 
@@ -21,7 +21,7 @@ namespace sphst {
 template <int Dim>
 struct SurfaceTensionInputs {
   const Particles<Dim>& particles;
-  const CellGrid<Dim>& grid;
+  const NeighbourList<Dim>& neighbours;
   const InterfaceFields<Dim>& geometry;
   const SceneConfig& scene;
   Real sigma;
