@@ -11,19 +11,29 @@
 
 namespace sphst {
 
+// fn(b, r_ab, |r_ab|) for every neighbour b of a: a NeighbourList's pairs with their stored
+// distance, or the neighbours of a CellGrid (after its build() order was applied to the
+// particles) or of anything else with for_each_neighbour(a, positions, fn(b, r_ab, r2)).
+template <int Dim, class Neighbours, class Fn>
+void for_each_pair_of(const Neighbours& neighbours, std::span<const Vec<Dim>> positions, Index a, Fn&& fn) {
+  if constexpr (requires { neighbours.for_each_pair(a, fn); })
+    neighbours.for_each_pair(a, fn);
+  else
+    neighbours.for_each_neighbour(a, positions,
+                                  [&](Index b, const Vec<Dim>& r_ab, Real r2) { fn(b, r_ab, std::sqrt(r2)); });
+}
+
 // For every owned particle a (in parallel): Sum sum = zero; unless active(a) is false,
-// pair(sum, a, b, r_ab, |r_ab|) for every neighbour b that `neighbours` reports (a itself
-// included); then store(a, sum). Neighbours is a CellGrid (after its build() order was applied
-// to the particles) or anything else with its for_each_neighbour(a, positions, fn(b, r_ab, r2)).
+// pair(sum, a, b, r_ab, |r_ab|) for every neighbour b (for_each_pair_of; a itself included);
+// then store(a, sum).
 template <int Dim, class Neighbours, class Sum, class Pair, class Store, class Active>
 void gather(const Neighbours& neighbours, std::span<const Vec<Dim>> positions, Index owned, const Sum& zero,
             Pair&& pair, Store&& store, Active&& active) {
   for_each_owned_particle(owned, [&](Index a) {
     Sum sum = zero;
     if (active(a))
-      neighbours.for_each_neighbour(a, positions, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
-        pair(sum, a, b, r_ab, std::sqrt(r2));
-      });
+      for_each_pair_of<Dim>(neighbours, positions, a,
+                            [&](Index b, const Vec<Dim>& r_ab, Real r) { pair(sum, a, b, r_ab, r); });
     store(a, sum);
   });
 }

@@ -51,12 +51,26 @@ class CellGrid {
   template <class Fn>
   void for_each_neighbour(Index a, std::span<const Vec<Dim>> positions, Fn&& fn) const {
     const Vec<Dim> xa = positions[static_cast<std::size_t>(a)];
+    const Real s2 = support_ * support_;
+    for_each_stencil_cell(a, [&](Index begin, Index end, const Vec<Dim>& s) {
+      for (Index b = begin; b < end; ++b) {
+        const Vec<Dim> r_ab = (xa - positions[static_cast<std::size_t>(b)]) + s;
+        const Real r2 = r_ab.squaredNorm();
+        if (r2 < s2) fn(b, r_ab, r2);
+      }
+    });
+  }
+
+  // Calls fn(begin, end, s) for each cell of a's 3^Dim stencil, in the order for_each_neighbour
+  // visits them: the particles begin .. end-1 of the cell are candidates, their pair vector with
+  // a is (x_a - x_b) + s.
+  template <class Fn>
+  void for_each_stencil_cell(Index a, Fn&& fn) const {
     const std::array<Index, Dim> ca = coords_of(cell_of_[static_cast<std::size_t>(a)]);
     std::array<std::array<Index, 3>, Dim> nbr{};
     std::array<std::array<Real, 3>, Dim> shift{};
     std::array<int, Dim> count{};
     for (int k = 0; k < Dim; ++k) count[k] = stencil_axis(k, ca[k], nbr[k], shift[k]);
-    const Real s2 = support_ * support_;
     std::array<int, Dim> i{};
     while (true) {
       Index cell = 0;
@@ -65,12 +79,7 @@ class CellGrid {
         cell = cell * cells_[k] + nbr[k][i[k]];
         s[k] = shift[k][i[k]];
       }
-      const Index end = cell_start_[static_cast<std::size_t>(cell) + 1];
-      for (Index b = cell_start_[static_cast<std::size_t>(cell)]; b < end; ++b) {
-        const Vec<Dim> r_ab = (xa - positions[static_cast<std::size_t>(b)]) + s;
-        const Real r2 = r_ab.squaredNorm();
-        if (r2 < s2) fn(b, r_ab, r2);
-      }
+      fn(cell_start_[static_cast<std::size_t>(cell)], cell_start_[static_cast<std::size_t>(cell) + 1], s);
       int k = 0;
       while (k < Dim && ++i[k] == count[k]) i[k++] = 0;
       if (k == Dim) break;

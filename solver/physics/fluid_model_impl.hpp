@@ -40,10 +40,10 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
     Vec<Dim> acc = Vec<Dim>::Zero();
     Real drho = 0;
-    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
-      const Vec<Dim> grad_W = kernel.grad(r_ab, std::sqrt(r2));
+      const Vec<Dim> grad_W = kernel.grad(r_ab, r);
       const Real m_b = p.mass[sb], rho_b = p.density[sb];
       if constexpr (P == PressureForm::symmetric)
         acc += symmetric_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
@@ -52,6 +52,7 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
       if constexpr (V != ViscosityModel::none || Continuity) {
         const Vec<Dim> v_ab = v_a - p.velocity[sb];
         const auto phase_b = static_cast<std::size_t>(p.phase[sb]);
+        const Real r2 = r_ab.squaredNorm();
         if constexpr (V == ViscosityModel::morris)
           acc += morris_viscosity_term<Dim>(m_b, mu_a, in.mu[phase_b], rho_a, rho_b, r_ab, r2, grad_W, v_ab, eta2);
         if constexpr (V == ViscosityModel::artificial)
@@ -69,8 +70,8 @@ template <class Kernel, int Dim>
 void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, Particles<Dim>& p) {
   for_each_owned_particle(p.owned, [&](Index a) {
     Real rho = 0;
-    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
-      rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(std::sqrt(r2)));
+    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
+      rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(r));
     });
     p.density[static_cast<std::size_t>(a)] = rho;
   });
@@ -81,10 +82,9 @@ void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, cons
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> dv = Vec<Dim>::Zero();
-    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>&, Real r2) {
+    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
       const auto sb = static_cast<std::size_t>(b);
-      dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb],
-                           kernel.W(std::sqrt(r2)));
+      dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb], kernel.W(r));
     });
     out.xsph_velocity[sa] = dv;
   });
@@ -95,11 +95,11 @@ void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighb
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Real du = 0;
-    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       du += thermal_energy_term<Dim>(p.mass[sb], p.pressure[sa], p.pressure[sb], p.density[sa], p.density[sb],
-                                     p.velocity[sa] - p.velocity[sb], kernel.grad(r_ab, std::sqrt(r2)));
+                                     p.velocity[sa] - p.velocity[sb], kernel.grad(r_ab, r));
     });
     out.energy_rate[sa] = du;
   });
@@ -115,10 +115,10 @@ void shifting_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, 
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> grad_C = Vec<Dim>::Zero(), n = Vec<Dim>::Zero();
-    neighbours.for_each_neighbour(a, p.position, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
-      const Real r = std::sqrt(r2), V_b = p.mass[sb] / p.density[sb];
+      const Real V_b = p.mass[sb] / p.density[sb];
       const Vec<Dim> grad_W = kernel.grad(r_ab, r);
       grad_C += shifting_gradient_term<Dim>(V_b, kernel.W(r), W_dx, grad_W);
       if (p.phase[sb] != p.phase[sa]) n += V_b * grad_W;
