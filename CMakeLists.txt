@@ -35,6 +35,19 @@ add_custom_target(sphst_build_info
   BYPRODUCTS ${SPHST_BUILD_INFO}
   COMMENT "Recording the git commit of this build")
 
+# The precisions the solver is built in; a target's name carries the suffix of its precision.
+option(SPHST_FLOAT "Also build the single-precision core and programs (*_f32)" ON)
+set(SPHST_PRECISIONS double)
+if(SPHST_FLOAT)
+  list(APPEND SPHST_PRECISIONS float)
+endif()
+function(sphst_precision_suffix precision out)  # "" for double, "_f32" for float
+  if(precision STREQUAL "float")
+    set(${out} "_f32" PARENT_SCOPE)
+  else()
+    set(${out} "" PARENT_SCOPE)
+  endif()
+endfunction()
 add_subdirectory(solver)
 
 include(CTest)

@@ -1,9 +1,16 @@
-# Google Benchmark executables: speed is measured here, never asserted in tests.
+# Google Benchmark executables: speed is measured here, never asserted in tests. The whole-step
+# and per-stage benchmarks are also built in single precision (bench_*_f32, SPHST_FLOAT).
 find_package(benchmark REQUIRED)
 file(GLOB SPHST_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+set(SPHST_BENCH_IN_FLOAT bench_static_interface bench_stages)
 foreach(source ${SPHST_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE sphst_core benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  foreach(precision IN LISTS SPHST_PRECISIONS)
+    sphst_precision_suffix(${precision} suffix)
+    if(suffix STREQUAL "" OR name IN_LIST SPHST_BENCH_IN_FLOAT)
+      add_executable(${name}${suffix} ${source})
+      target_link_libraries(${name}${suffix} PRIVATE sphst_core${suffix} benchmark::benchmark)
+      target_compile_definitions(${name}${suffix} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    endif()
+  endforeach()
 endforeach()

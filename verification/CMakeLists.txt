@@ -16,16 +16,22 @@ foreach(source ${SPHST_TEST_SOURCES})
 endforeach()
 
 # The provenance.json every study program writes beside its tables (reports/SCHEMA.md).
-add_library(sphst_study_record STATIC study_record/study_record.cpp)
-target_link_libraries(sphst_study_record PUBLIC sphst_core)
-target_include_directories(sphst_study_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study_record)
+# One per precision (SPHST_PRECISIONS): sphst_study_record, sphst_study_record_f32.
+foreach(precision IN LISTS SPHST_PRECISIONS)
+  sphst_precision_suffix(${precision} suffix)
+  add_library(sphst_study_record${suffix} STATIC study_record/study_record.cpp)
+  target_link_libraries(sphst_study_record${suffix} PUBLIC sphst_core${suffix})
+  target_include_directories(sphst_study_record${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study_record)
+endforeach()
 
 # A library of verification cases (the ctest gates and the study programs share it): its folder's
 # headers and the shared verification headers (case_loop.hpp, case_scene.hpp) public, the source
-# path private.
+# path private. sphst_case_library(TARGET FOLDER [SUFFIX _f32] SOURCES...): SUFFIX links the
+# core of that precision.
 function(sphst_case_library target folder)
-  add_library(${target} STATIC ${ARGN})
-  target_link_libraries(${target} PUBLIC sphst_core sphst_study_record)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SUFFIX" "")
+  add_library(${target} STATIC ${arg_UNPARSED_ARGUMENTS})
+  target_link_libraries(${target} PUBLIC sphst_core${arg_SUFFIX} sphst_study_record${arg_SUFFIX})
   target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()

@@ -24,6 +24,7 @@ void write_run_summary(const std::filesystem::path& dir, const RunSummary& s) {
                      {"compiler", build_info::compiler},
                      {"cxx_flags", build_info::cxx_flags},
                      {"build_type", build_info::build_type},
+                     {"real", real_name()},
                      {"threads", s.threads},
                      {"seeds", s.seeds},
                      {"scene_file", s.scene_file},

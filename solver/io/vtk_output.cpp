@@ -55,7 +55,7 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
   for (Index i = 0; i < p.owned; ++i) {
     const auto& x = p.position[static_cast<std::size_t>(i)];
     Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
-    x3.head<Dim>() = x;
+    x3.head<Dim>() = x.template cast<double>();
     points->SetPoint(i, x3.data());
     vertices->InsertNextCell(1);
     vertices->InsertCellPoint(i);

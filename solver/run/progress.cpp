@@ -17,7 +17,7 @@ void ProgressReporter::print(Index step, Real t, bool final_line) {
   last_ = Clock::now();
   const double elapsed = std::chrono::duration<double>(last_ - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(step) * static_cast<double>(particles_) / elapsed : 0.0;
-  const double fraction = t_end_ > 0 ? std::clamp(t / t_end_, 0.0, 1.0) : 1.0;
+  const double fraction = t_end_ > 0 ? std::clamp<double>(t / t_end_, 0.0, 1.0) : 1.0;
   const double left = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0.0;
   std::fprintf(stderr, "%sstep %8lld  t = %.5g / %.5g (%5.1f %%)  %.3g particle-steps/s  %.0f s left%s",
                terminal_ ? "\r" : "", static_cast<long long>(step), t, t_end_, 100 * fraction, rate, left,

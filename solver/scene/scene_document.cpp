@@ -84,6 +84,15 @@ struct Scalar<double> {
     return node.value_exact<double>();
   }
 };
+// A single-precision build (SPHST_REAL_FLOAT) reads its Real values as numbers rounded to float.
+template <>
+struct Scalar<float> {
+  static constexpr const char* name = "number";
+  static std::optional<float> from(const toml::node& node) {
+    if (auto number = Scalar<double>::from(node)) return static_cast<float>(*number);
+    return std::nullopt;
+  }
+};
 template <>
 struct Scalar<std::string> {
   static constexpr const char* name = "string";
@@ -326,10 +335,12 @@ std::string SceneDocument::content_hash() const { return sphst::content_hash(to_
 SPHST_SCENE_ACCESSORS(bool)
 SPHST_SCENE_ACCESSORS(std::int64_t)
 SPHST_SCENE_ACCESSORS(double)
+SPHST_SCENE_ACCESSORS(float)
 SPHST_SCENE_ACCESSORS(std::string)
 SPHST_SCENE_ACCESSORS(std::vector<bool>)
 SPHST_SCENE_ACCESSORS(std::vector<std::int64_t>)
 SPHST_SCENE_ACCESSORS(std::vector<double>)
+SPHST_SCENE_ACCESSORS(std::vector<float>)
 SPHST_SCENE_ACCESSORS(std::vector<std::string>)
 #undef SPHST_SCENE_ACCESSORS
 

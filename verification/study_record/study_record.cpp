@@ -5,6 +5,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "core/types.hpp"
 #include "io/atomic_file.hpp"
 #include "sphst/build_info.hpp"
 
@@ -49,7 +50,8 @@ void StudyRecord::write(const char* status) const {
   }
   j["provenance"] = {{"sphst_version", build_info::version}, {"git_commit", build_info::git_commit},
                      {"compiler", build_info::compiler},     {"cxx_flags", build_info::cxx_flags},
-                     {"build_type", build_info::build_type}, {"threads", omp_get_max_threads()}};
+                     {"build_type", build_info::build_type}, {"real", real_name()},
+                     {"threads", omp_get_max_threads()}};
   j["tables"] = nlohmann::ordered_json::array();
   for (const StudyTable& t : tables_) j["tables"].push_back({{"file", t.file}, {"keys", t.keys}, {"rows", t.rows}});
   write_file_atomically(dir_ / "provenance.json", j.dump(2) + "\n");
