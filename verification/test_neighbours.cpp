@@ -1,14 +1,19 @@
 // Cell-grid neighbour search against brute force: the same pairs with bitwise the same pair
 // vectors, on random and lattice sets, periodic and open, 2D and 3D, with particles exactly
-// on cell and domain boundaries.
+// on cell and domain boundaries; and the neighbour list against the grid: the same pairs in the
+// same order with bitwise the same r_ab and r = sqrt(r2), on 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <tuple>
 #include <vector>
 
+#include <omp.h>
+
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 
 namespace sphst {
@@ -22,6 +27,28 @@ std::array<Real, Dim> as_array(const Vec<Dim>& v) {
   std::array<Real, Dim> a{};
   for (int k = 0; k < Dim; ++k) a[k] = v[k];
   return a;
+}
+
+// Checks that the neighbour list holds the grid's pairs of every particle, in the grid's order,
+// bitwise, whatever the thread count.
+template <int Dim>
+void expect_list_matches_grid(const CellGrid<Dim>& grid, const std::vector<Vec<Dim>>& sorted, Index total_pairs) {
+  const std::span<const Vec<Dim>> x(sorted);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    NeighbourList<Dim> list;
+    list.build(grid, x, static_cast<Index>(sorted.size()));
+    ASSERT_EQ(list.size(), total_pairs) << threads << " threads";
+    for (Index a = 0; a < static_cast<Index>(sorted.size()); ++a) {
+      std::vector<Pair<Dim>> from_grid, from_list;
+      grid.for_each_neighbour(a, x, [&](Index b, const Vec<Dim>& r_ab, Real r2) {
+        from_grid.emplace_back(b, as_array<Dim>(r_ab), std::sqrt(r2));
+      });
+      list.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) { from_list.emplace_back(b, as_array<Dim>(r_ab), r); });
+      ASSERT_TRUE(from_grid == from_list) << "particle " << a << ", " << threads << " threads";  // unsorted: same order
+    }
+  }
+  omp_set_num_threads(1);
 }
 
 // Checks, for every particle, that the grid finds exactly the brute-force neighbour set.
@@ -60,6 +87,7 @@ void expect_grid_matches_brute_force(std::vector<Vec<Dim>> positions, const Doma
     total_pairs += static_cast<Index>(from_grid.size());
   }
   EXPECT_GT(total_pairs, static_cast<Index>(positions.size()));  // the sets were not trivially empty
+  expect_list_matches_grid<Dim>(grid, sorted, total_pairs);
 }
 
 template <int Dim>

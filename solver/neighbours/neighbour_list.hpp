@@ -1,16 +1,22 @@
 #pragma once
 // The neighbour pairs of one evaluation, found once and swept by every stage. build() walks the
-// cell grid's 3^Dim stencil for each owned particle and keeps the pairs inside the support
-// (b, r_ab, r = |r_ab|), in the grid's own order: a sum over this list is bitwise the sum over
-// the grid, for any thread count. The walk is branch-free (every candidate is written, the end
-// of the list advances only for a pair inside the support: about two thirds of the candidates
-// are outside, a branch the predictor cannot learn), and r is taken once per pair here instead
-// of once per pair in every sweep. Each thread fills its own buffer for its static block of
-// particles; the buffers keep their size from step to step, so a warm build allocates nothing.
+// cell grid's 3^Dim stencil for each owned particle and keeps the pairs inside the support, in
+// the grid's own order: a sum over this list is bitwise the sum over the grid, for any thread
+// count. A pair holds b, |r_ab| and the periodic image of its stencil cell (16 bytes in double);
+// r_ab = (x_a - x_b) + s is recomputed from the positions, which are small and in cache, as the
+// grid computes it, rather than streamed from the list: the sweeps read half the bytes. The walk
+// is branch-free (every candidate is written, the end of the list advances only for a pair
+// inside the support: about two thirds of the candidates are outside, a branch the predictor
+// cannot learn), and the square root is taken once per pair here instead of in every sweep.
+// Each thread fills its own buffer for its static block of particles; the buffers keep their
+// size from step to step, so a warm build allocates nothing.
 #include <omp.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "core/types.hpp"
@@ -21,16 +27,19 @@ namespace sphst {
 template <int Dim>
 class NeighbourList {
  public:
-  struct Pair {
-    Vec<Dim> r_ab;  // minimum image of x_a - x_b
-    Real r;         // |r_ab|
-    Index b;
-  };
-
   // The pairs of particles 0 .. owned-1 with every particle the grid holds; the grid must have
-  // been built on these positions (and the particles reordered by it).
+  // been built on these positions (and the particles reordered by it). The list reads
+  // `positions` again in for_each_pair: valid until they move.
   void build(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index owned) {
+    if (positions.size() > UINT32_MAX)
+      throw std::length_error("NeighbourList: more than 2^32 - 1 particles in one list (split the domain)");
     support_ = grid.support();
+    positions_ = positions;
+    for (int image = 0; image < images; ++image)
+      for (int k = 0, code = image; k < Dim; ++k, code /= 3) {
+        const Real L = grid.domain().length(k);
+        shift_[static_cast<std::size_t>(image)][k] = code % 3 == 0 ? Real(0) : code % 3 == 1 ? L : -L;
+      }
     pairs_of_.resize(static_cast<std::size_t>(owned));
 #pragma omp parallel
     {
@@ -43,7 +52,7 @@ class NeighbourList {
       std::size_t count = 0;
       for (Index a = begin; a < end; ++a) {
         block.start[static_cast<std::size_t>(a - begin)] = count;
-        count = append_pairs(grid, positions, a, block.pairs, count);
+        count = append_pairs(grid, a, block.pairs, count);
       }
       block.start.back() = block.count = count;
       for (Index a = begin; a < end; ++a) {  // pointers only once the buffer stops growing
@@ -55,13 +64,16 @@ class NeighbourList {
   }
 
   // Calls fn(b, r_ab, r) for every neighbour b of owned particle a (a itself included, r = 0),
-  // in CellGrid::for_each_neighbour's order.
+  // in CellGrid::for_each_neighbour's order and with its r_ab, bitwise.
   template <class Fn>
   void for_each_pair(Index a, Fn&& fn) const {
-    for (const Pair& q : pairs_of_[static_cast<std::size_t>(a)]) fn(q.b, q.r_ab, q.r);
+    const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
+    for (const Pair& q : pairs_of_[static_cast<std::size_t>(a)]) {
+      const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
+      fn(static_cast<Index>(q.b), r_ab, q.r);
+    }
   }
 
-  std::span<const Pair> pairs_of(Index a) const { return pairs_of_[static_cast<std::size_t>(a)]; }
   Real support() const { return support_; }
   Index size() const {
     Index n = 0;
@@ -70,27 +82,42 @@ class NeighbourList {
   }
 
  private:
+  static constexpr int images = Dim == 2 ? 9 : 27;  // per axis: no shift, +L, -L
+
+  struct Pair {
+    Real r;               // |r_ab|
+    std::uint32_t b;      // the neighbour's index
+    std::uint32_t image;  // its stencil cell's periodic shift: shift_[image]
+  };
+
   struct alignas(64) Block {  // one per thread, on its own cache lines
     std::vector<Pair> pairs;  // pairs[0 .. count-1] are the block's; the rest is room
     std::size_t count = 0;
     std::vector<std::size_t> start;
   };
 
+  // The image code of a stencil cell's shift s: digit k is 0, 1 or 2 for s_k = 0, +L_k, -L_k.
+  static std::uint32_t image_of(const Vec<Dim>& s) {
+    std::uint32_t code = 0;
+    for (int k = Dim - 1; k >= 0; --k) code = 3 * code + (s[k] == 0 ? 0u : s[k] > 0 ? 1u : 2u);
+    return code;
+  }
+
   // Writes a's pairs from pairs[count] on (growing the buffer when a cell's candidates might not
   // fit) and returns the new end.
-  static std::size_t append_pairs(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index a,
-                                  std::vector<Pair>& pairs, std::size_t count) {
-    const Vec<Dim> xa = positions[static_cast<std::size_t>(a)];
-    const Real s2 = grid.support() * grid.support();
+  std::size_t append_pairs(const CellGrid<Dim>& grid, Index a, std::vector<Pair>& pairs, std::size_t count) const {
+    const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
+    const Real s2 = support_ * support_;
     const std::size_t first = count;
     grid.for_each_stencil_cell(a, [&](Index begin, Index end, const Vec<Dim>& s) {
       if (pairs.size() < count + static_cast<std::size_t>(end - begin))
         pairs.resize(2 * (count + static_cast<std::size_t>(end - begin)));
+      const std::uint32_t image = image_of(s);
       Pair* out = pairs.data() + count;
       for (Index b = begin; b < end; ++b) {
-        const Vec<Dim> r_ab = (xa - positions[static_cast<std::size_t>(b)]) + s;
+        const Vec<Dim> r_ab = (xa - positions_[static_cast<std::size_t>(b)]) + s;
         const Real r2 = r_ab.squaredNorm();
-        *out = Pair{r_ab, r2, b};  // r2 for now; its square root below, for the kept pairs only
+        *out = Pair{r2, static_cast<std::uint32_t>(b), image};  // r2 for now: its root below, kept pairs only
         out += r2 < s2;
       }
       count = static_cast<std::size_t>(out - pairs.data());
@@ -100,6 +127,8 @@ class NeighbourList {
   }
 
   Real support_ = 0;
+  std::span<const Vec<Dim>> positions_;
+  std::array<Vec<Dim>, images> shift_{};
   std::vector<Block> blocks_;
   std::vector<std::span<const Pair>> pairs_of_;
 };
