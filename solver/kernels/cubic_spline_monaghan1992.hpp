@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/types.hpp"
+#include "kernels/branch_free.hpp"
 #include "kernels/kernel_type.hpp"
 
 namespace sphst {
@@ -14,14 +15,14 @@ struct CubicSpline {
 
   // f(q) = 1/4 (2-q)^3 - (1-q)^3, each term only while its base is > 0; Monaghan 1992.
   static Real f(Real q) {
-    const Real a = std::max(Real(0), 2 - q), b = std::max(Real(0), 1 - q);
+    const Real a = positive_part(2 - q), b = positive_part(1 - q);
     return Real(0.25) * a * a * a - b * b * b;
   }
 
   // (df/dq)/q: -3 + 9/4 q for q < 1, -3/4 (2-q)^2 / q for 1 <= q < 2 (derived from f above).
   // A select, not a branch: both sides are finite everywhere (the divisor is at least 1).
   static Real df_over_q(Real q) {
-    const Real a = std::max(Real(0), 2 - q);
+    const Real a = positive_part(2 - q);
     const Real outer = Real(-0.75) * a * a / std::max(Real(1), q);
     return q < 1 ? Real(-3) + Real(2.25) * q : outer;
   }

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/types.hpp"
+#include "kernels/branch_free.hpp"
 #include "kernels/kernel_type.hpp"
 
 namespace sphst {
@@ -14,8 +15,8 @@ struct QuinticSpline {
 
   // f(q) = (3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5, each term only while its base is > 0; Morris 1996.
   static Real f(Real q) {
-    const Real a = std::max(Real(0), 3 - q), b = std::max(Real(0), 2 - q),
-               c = std::max(Real(0), 1 - q);
+    const Real a = positive_part(3 - q), b = positive_part(2 - q),
+               c = positive_part(1 - q);
     const Real a2 = a * a, b2 = b * b, c2 = c * c;
     return a2 * a2 * a - 6 * b2 * b2 * b + 15 * c2 * c2 * c;
   }
@@ -24,7 +25,7 @@ struct QuinticSpline {
   // second term only while 2 - q > 0); derived from f above. A select, not a branch: both
   // sides are finite everywhere (the divisor is at least 1).
   static Real df_over_q(Real q) {
-    const Real a = std::max(Real(0), 3 - q), b = std::max(Real(0), 2 - q);
+    const Real a = positive_part(3 - q), b = positive_part(2 - q);
     const Real a2 = a * a, b2 = b * b;
     const Real outer = -5 * (a2 * a2 - 6 * b2 * b2) / std::max(Real(1), q);
     return q < 1 ? Real(-120) + q * q * (120 - 50 * q) : outer;

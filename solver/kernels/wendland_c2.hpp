@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/types.hpp"
+#include "kernels/branch_free.hpp"
 #include "kernels/kernel_type.hpp"
 
 namespace sphst {
@@ -15,14 +16,14 @@ struct WendlandC2 {
 
   // f(q) = (1 - q/2)^4 (2q + 1), zero for q >= 2; Wendland 1995; FORMULATION.md §1.
   static Real f(Real q) {
-    const Real a = std::max(Real(0), 1 - Real(0.5) * q);
+    const Real a = positive_part(1 - Real(0.5) * q);
     const Real a2 = a * a;
     return a2 * a2 * (2 * q + 1);
   }
 
   // (df/dq)/q = -5 (1 - q/2)^3 (derived from f above).
   static Real df_over_q(Real q) {
-    const Real a = std::max(Real(0), 1 - Real(0.5) * q);
+    const Real a = positive_part(1 - Real(0.5) * q);
     return -5 * a * a * a;
   }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/types.hpp"
+#include "kernels/branch_free.hpp"
 #include "kernels/kernel_type.hpp"
 
 namespace sphst {
@@ -15,14 +16,14 @@ struct WendlandC4 {
 
   // f(q) = (1 - q/2)^6 (35/12 q^2 + 3q + 1), zero for q >= 2; Wendland 1995; FORMULATION.md §1.
   static Real f(Real q) {
-    const Real a = std::max(Real(0), 1 - Real(0.5) * q);
+    const Real a = positive_part(1 - Real(0.5) * q);
     const Real a3 = a * a * a;
     return a3 * a3 * ((Real(35) / 12 * q + 3) * q + 1);
   }
 
   // (df/dq)/q = -14/3 (1 - q/2)^5 (1 + 5/2 q) (derived from f above).
   static Real df_over_q(Real q) {
-    const Real a = std::max(Real(0), 1 - Real(0.5) * q);
+    const Real a = positive_part(1 - Real(0.5) * q);
     const Real a2 = a * a;
     return Real(-14) / 3 * a2 * a2 * a * (1 + Real(2.5) * q);
   }
