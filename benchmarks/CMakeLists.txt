@@ -1,8 +1,9 @@
 # Google Benchmark executables: speed is measured here, never asserted in tests. The whole-step
-# and per-stage benchmarks are also built in single precision (bench_*_f32, SPHST_FLOAT).
+# and per-stage benchmarks and the kernels are also built in single precision (bench_*_f32,
+# SPHST_FLOAT).
 find_package(benchmark REQUIRED)
 file(GLOB SPHST_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-set(SPHST_BENCH_IN_FLOAT bench_static_interface bench_stages)
+set(SPHST_BENCH_IN_FLOAT bench_static_interface bench_stages bench_kernels)
 foreach(source ${SPHST_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   foreach(precision IN LISTS SPHST_PRECISIONS)

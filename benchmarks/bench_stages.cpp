@@ -1,15 +1,15 @@
 // Each stage of one force evaluation of the static flat interface with surface tension
 // (FORMULATION.md §6.1; the speed issue's target configuration: summation density, difference
-// normals, Morris' corrected curvature, symmetric pressure, inviscid), on the state after one
-// step: grid build + reorder, neighbour-list build, density, smoothed colour, difference normal,
+// normals, Morris' corrected curvature, symmetric pressure, inviscid), on the state after 100
+// steps: grid build + reorder, neighbour-list build, density, smoothed colour, difference normal,
 // curvature, pressure force and each surface-tension model's acceleration. 2D: the 5000-particle
 // scene (dx = 0.01); 3D: the same band in a 0.4 x 1 x 0.4 box at dx = 0.02 (20 000 particles).
 // Every stage uses the scene's kernel at hdx 1.5 (hdx_normal = hdx_curvature = hdx).
 // items_per_second = neighbour pairs per second for the pair sweeps (a itself included, as the
 // list holds it), particles per second for the grid build and the per-particle CSF force. One
 // thread's pairs per second are what the speed issue's loop-bound estimate is compared with:
-// bench_kernels' W and grad W, and BM_PairStream here (the list read and one gathered value per
-// pair, no kernel).
+// bench_kernels' W and grad W, and BM_PairStream here (the list read, r_ab and one gathered
+// value per pair, no kernel); benchmarks/loop_bound.py makes the comparison.
 // Built twice: bench_stages (double) and bench_stages_f32 (float, SPHST_REAL_FLOAT).
 // Run: ./build/benchmarks/bench_stages [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
@@ -43,7 +43,12 @@ SceneConfig stage_scene(const char* kernel, const char* model) {
   return read_scene_config(doc);
 }
 
-// A scene's state after one step, its neighbour list and interface fields, ready for any stage.
+// The state is taken after this many steps: on the initial lattice every particle sees the same
+// neighbour geometry and any data-dependent branch is predicted perfectly, which a run's
+// disordered particles never allow (the density sweep ran twice as fast there as in the step).
+constexpr int warm_steps = 100;
+
+// A scene's state after warm_steps steps, its neighbour list and interface fields, ready for any stage.
 template <int Dim>
 struct StageState {
   SceneConfig scene;
@@ -56,7 +61,7 @@ struct StageState {
       : scene(stage_scene<Dim>(kernel, model)), grid(make_domain<Dim>(scene), FluidModel<Dim>(scene).support()) {
     omp_set_num_threads(threads);
     Simulation<Dim> sim(scene, make_particles<Dim>(scene));
-    sim.step(Real(1.649e-4));  // the peer's fixed dt (issue 7)
+    for (int step = 0; step < warm_steps; ++step) sim.step(Real(1.649e-4));  // the peer's fixed dt (issue 7)
     p = sim.particles();
     rates = sim.rates();
     ParticleReorderer<Dim>().apply(p, grid.build(p.position));
@@ -115,8 +120,8 @@ void BM_Stage(benchmark::State& state) {
                  " " + kernel + " " + std::to_string(Dim) + "D " + (sizeof(Real) == 4 ? "float" : "double"));
 }
 
-// The floor of a pair sweep without a kernel: the list read and one gathered value (the mass)
-// per pair, summed per particle and stored. range(0): kernel (sets the list), range(1): threads.
+// The floor of a pair sweep without a kernel: the list read, r_ab rebuilt from the positions and
+// one gathered value (the mass) per pair, summed per particle and stored. range(0): kernel (sets the list), range(1): threads.
 template <int Dim>
 void BM_PairStream(benchmark::State& state) {
   StageState<Dim> s(kernels[state.range(0)], "csf", static_cast<int>(state.range(1)));
@@ -124,8 +129,8 @@ void BM_PairStream(benchmark::State& state) {
   for (auto _ : state) {
     for_each_owned_particle(s.p.owned, [&](Index a) {
       Real sum = 0;
-      s.neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
-        sum += s.p.mass[static_cast<std::size_t>(b)] * r;
+      s.neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
+        sum += s.p.mass[static_cast<std::size_t>(b)] * (r + r_ab[0]);
       });
       out[static_cast<std::size_t>(a)] = sum;
     });

@@ -3,13 +3,16 @@
 // corrected curvature, output off, the peer's fixed dt 1.649e-4, cubic or quintic at hdx 1.5,
 // 1 and 2 threads; and the same across N (1e4 to 1e6 particles: an even number nx of particles
 // across 0.5, so none sits on an interface), where the cost per particle-step should stay flat,
-// with dt scaled as the capillary limit, dx^1.5. items_per_second = particle-steps per second.
+// with dt scaled as the capillary limit, dx^1.5. items_per_second = particle-steps per second;
+// the counters us_STAGE are the step's own stage timers, microseconds per step.
 // Run: ./build/benchmarks/bench_static_interface [--benchmark_filter=Scaling]
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "run/simulation.hpp"
 #include "scene/scene_document.hpp"
@@ -35,9 +38,14 @@ constexpr double peer_dx = 0.01, peer_dt = 1.649e-4;  // the peer's scene and fi
 void run_steps(benchmark::State& state, const SceneConfig& scene, double dt, int threads) {
   omp_set_num_threads(threads);
   Simulation<2> sim(scene, make_particles<2>(scene));
+  sim.step(dt);  // warm: every buffer at its size
+  const std::map<std::string, double> before = sim.timers().seconds();
   for (auto _ : state) sim.step(dt);
   state.SetItemsProcessed(state.iterations() * sim.particles().size());
   state.counters["particles"] = static_cast<double>(sim.particles().size());
+  // The step's own stage timers (run/stage_timers.hpp): microseconds per step in each stage.
+  for (const auto& [stage, seconds] : sim.timers().seconds())
+    state.counters["us_" + stage] = (seconds - before.at(stage)) * 1e6 / static_cast<double>(state.iterations());
 }
 
 // range(0): kernel, range(1): threads.
