@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "core/types.hpp"
 #include "neighbours/domain.hpp"
 
@@ -33,6 +34,7 @@ class CellGrid {
     size_grid(positions);
     const std::size_t n = positions.size();
     cell_of_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= parallel_copy_from)
     for (std::size_t i = 0; i < n; ++i) cell_of_[i] = cell_index(positions[i]);
     cell_start_.assign(static_cast<std::size_t>(num_cells_) + 1, 0);
     for (Index c : cell_of_) ++cell_start_[static_cast<std::size_t>(c) + 1];
@@ -40,7 +42,8 @@ class CellGrid {
     order_.resize(n);
     cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[static_cast<std::size_t>(cursor_[static_cast<std::size_t>(cell_of_[i])]++)] = static_cast<Index>(i);
-    std::sort(cell_of_.begin(), cell_of_.end());  // the cell of each slot in sorted order
+    for (std::size_t c = 0; c < static_cast<std::size_t>(num_cells_); ++c)  // the cell of each slot in sorted order
+      std::fill(cell_of_.begin() + cell_start_[c], cell_of_.begin() + cell_start_[c + 1], static_cast<Index>(c));
     return order_;
   }
 

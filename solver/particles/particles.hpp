@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "core/types.hpp"
 
 namespace sphst {
@@ -64,7 +65,9 @@ class ParticleReorderer {
     if (array.empty()) return;  // an optional array not in use
     auto& scratch = std::get<std::vector<T>>(scratch_);
     scratch.resize(array.size());
-    for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = array[static_cast<std::size_t>(order[i])];
+    const std::size_t n = order.size();
+#pragma omp parallel for schedule(static) if (n >= parallel_copy_from)
+    for (std::size_t i = 0; i < n; ++i) scratch[i] = array[static_cast<std::size_t>(order[i])];
     array.swap(scratch);
   }
 

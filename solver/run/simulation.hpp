@@ -76,10 +76,8 @@ class Simulation {
 
  private:
   void evaluate() {
-    timers_.time("neighbour_build", [&] {
-      reorder_.apply(particles_, grid_.build(particles_.position));
-      neighbours_.build(grid_, particles_.position, particles_.owned);
-    });
+    timers_.time("grid_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
+    timers_.time("neighbour_list", [&] { neighbours_.build(grid_, particles_.position, particles_.owned); });
     model_.evaluate(particles_, neighbours_, rates_, timers_);
   }
 
