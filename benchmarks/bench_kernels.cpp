@@ -1,5 +1,6 @@
 // Kernel evaluation speed: W(r) and grad W(r_ab, r) of every kernel, 2D and 3D, over 4096 pair
-// vectors uniformly distributed inside the support (as the pairs a sweep keeps), one thread.
+// vectors uniformly distributed inside the support (as the pairs a sweep keeps) with r known (as
+// the neighbour list gives it), one thread. Built in double and in float (bench_kernels_f32).
 // items_per_second = kernel evaluations per second: a floor for a pair loop's cost, against
 // which the sweeps' pairs per second are read (the speed issue's loop-bound estimate).
 // Run: ./build/benchmarks/bench_kernels
@@ -52,9 +53,11 @@ void BM_KernelGradient(benchmark::State& state) {
   const KernelType type = all_kernel_types[static_cast<std::size_t>(state.range(0))];
   with_kernel<Dim>(type, h, [&](const auto& kernel) {
     const auto r_ab = pair_vectors<Dim>(kernel.support());
+    std::vector<Real> r(pairs);  // as the neighbour list carries it: no square root per call
+    for (std::size_t i = 0; i < pairs; ++i) r[i] = r_ab[i].norm();
     for (auto _ : state) {
       Vec<Dim> sum = Vec<Dim>::Zero();
-      for (const Vec<Dim>& v : r_ab) sum += kernel.grad(v, v.norm());
+      for (std::size_t i = 0; i < pairs; ++i) sum += kernel.grad(r_ab[i], r[i]);
       benchmark::DoNotOptimize(sum);
     }
   });
