@@ -30,6 +30,7 @@ NOT_AVAILABLE = "viscous reference not available"
 class Run:
     row: dict                                    # the summary row, as strings
     series: dict = field(default_factory=dict)   # series column -> np.ndarray ({} when missing)
+    folder: pathlib.Path = None                  # the study folder it was read from
 
     def num(self, key):
         value = self.row[key]
@@ -124,7 +125,7 @@ def read_folder(folder, notes):
     for path, rows in finished_rows(folder):
         series = read_series(path.with_name(path.name.replace("_summary.csv", "_series.csv")), rows)
         for label, row in rows.items():
-            run = Run(row, series.get(label, {}))
+            run = Run(row, series.get(label, {}), folder)
             if not run.series or run.series["t"][-1] < (1 - 1e-3) * run.num("t_final"):
                 notes.append(f"{folder}: series of {label} missing or shorter than its run; its time plots are left out.")
                 run.series = {}

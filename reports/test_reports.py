@@ -1,7 +1,8 @@
 """Checks of the report tools on small study folders made here: compare.py (matching on the
-record's keys, selections, the tolerance gate, refusing a folder without a record) and
+record's keys, selections, the tolerance gate, refusing a folder without a record),
 make_report's reuse rule (a result is reused only when complete, of the same command and newer
-than the program). Run: /usr/bin/python3 -m unittest reports/test_reports.py
+than the program) and provenance table, and accuracy_cost's pure functions (Pareto front, the
+cheapest configuration at a target error, convergence). Run: /usr/bin/python3 -m unittest reports/test_reports.py
 """
 import json
 import os
@@ -14,6 +15,7 @@ import unittest
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+import accuracy_cost  # noqa: E402
 import make_report  # noqa: E402
 
 HEADER = "label,case,model,kernel,hdx,particles_across,mu,pressure_jump,wall_seconds\n"
@@ -101,6 +103,101 @@ class Reuse(unittest.TestCase):
         os.utime(program, None)  # rebuilt after the result
         os.utime(folder / "provenance.json", (past, past))
         self.assertFalse(make_report.reusable(entry, tmp, folder, False))
+
+
+def run(config, n, error, wall, work=None, cpu=None):
+    return accuracy_cost.point(config, n, error, wall, wall if work is None else work, "ok", cpu)
+
+
+class AccuracyCost(unittest.TestCase):
+    def setUp(self):
+        # Configuration a converges (error falls), b does not (it grows), c is one lucky coarse run.
+        self.runs = [run("a", 25, 0.10, 1.0), run("a", 50, 0.02, 8.0), run("a", 100, 0.005, 64.0),
+                     run("b", 25, 0.04, 2.0), run("b", 50, 0.06, 16.0), run("c", 25, 0.01, 30.0),
+                     run("d", 25, 0.04, 2.0, work=1.0)]
+
+    def test_the_pareto_front_keeps_exactly_the_runs_no_other_beats_in_cost_and_error(self):
+        front = accuracy_cost.pareto(self.runs, "wall")
+        self.assertEqual([(p["config"], p["n"]) for p in front],
+                         [(("a",), 25), (("b",), 25), (("a",), 50), (("c",), 25), (("a",), 100)])
+        for p in self.runs:  # every run off the front is dominated by one on it
+            if p not in front:
+                self.assertTrue(any(q["wall"] <= p["wall"] and q["error"] <= p["error"] for q in front))
+        # Equal cost: only the more accurate of the two is on the front; a cheaper work measure reorders it.
+        self.assertNotIn(self.runs[6], front)  # "d" ties "b" in wall seconds and error: the first of them is kept
+        self.assertEqual(accuracy_cost.pareto(self.runs, "work")[0]["config"], ("d",))
+        self.assertEqual(accuracy_cost.pareto([], "wall"), [])
+
+    def test_the_cheapest_run_at_a_target_error(self):
+        cheapest = accuracy_cost.cheapest
+        self.assertEqual(cheapest(self.runs, 0.2, "wall")["wall"], 1.0)
+        self.assertEqual(cheapest(self.runs, 0.05, "wall")["config"], ("b",))  # 0.04 at 2 s, of b and d the first
+        self.assertEqual(cheapest(self.runs, 0.02, "wall")["wall"], 8.0)          # the target itself counts
+        self.assertEqual(cheapest(self.runs, 0.01, "wall")["config"], ("c",))
+        self.assertIsNone(cheapest(self.runs, 0.001, "wall"))
+        # At equal cost the more accurate run wins.
+        tie = [run("x", 25, 0.03, 5.0), run("y", 25, 0.01, 5.0)]
+        self.assertEqual(cheapest(tie, 0.05, "wall")["config"], ("y",))
+
+    def test_a_configuration_converges_only_when_its_error_falls_at_every_refinement(self):
+        runs = self.runs + [run("e", 25, 0.1, 1.0), run("e", 100, 0.05, 9.0), run("e", 50, 0.2, 3.0)]
+        accuracy_cost.mark_convergence(runs)
+        verdict = {p["config"]: p["converging"] for p in runs}
+        self.assertEqual(verdict, {("a",): True, ("b",): False, ("c",): False, ("d",): False, ("e",): False})
+
+    def test_a_configuration_with_a_blown_up_run_does_not_converge(self):
+        # Its ok runs alone would fall (0.1 at 25, 0.02 at 100), but the run at 50 blew up (its error is not used).
+        runs = [run("f", 25, 0.1, 1.0), run("f", 100, 0.02, 9.0), run("f", 50, 0.05, 3.0), run("g", 25, 0.1, 1.0),
+                run("g", 50, 0.05, 3.0)]
+        runs[2]["status"] = "blown_up"
+        accuracy_cost.mark_convergence(runs)
+        self.assertEqual({p["config"]: p["converging"] for p in runs}, {("f",): False, ("g",): True})
+
+    def test_cpu_seconds_are_the_time_only_when_every_run_has_them(self):
+        self.assertEqual(accuracy_cost.time_key(self.runs), "wall")
+        self.assertEqual(accuracy_cost.time_key([run("a", 25, 0.1, 2.0, cpu=1.0)]), "cpu")
+        self.assertEqual(accuracy_cost.time_key([run("a", 25, 0.1, 2.0, cpu=1.0), run("a", 50, 0.1, 2.0)]), "wall")
+
+
+class AccuracyCostSection(unittest.TestCase):
+    def test_the_section_names_the_cheapest_converging_configuration_and_says_when_none_reaches_a_target(self):
+        tmp = pathlib.Path(tempfile.mkdtemp())
+        good, lucky = ("csf", "wendland_c2", 1.5), ("csf", "cubic", 1.0)
+        runs = [run(good, 25, 0.06, 2.0, work=1e6, cpu=1.0), run(good, 50, 0.004, 20.0, work=1e7, cpu=10.0),
+                run(lucky, 25, 0.003, 1.0, work=2e6, cpu=0.5), run(lucky, 50, 0.05, 10.0, work=2e7, cpu=5.0)]
+        for p in runs:
+            p["meta"] = {"t_end": "2", "mu": "0.05"}
+        text = "\n".join(accuracy_cost.section("equilibrium_rod", runs, "eq", tmp))
+        every, converging = text.split("Converging configurations only:")
+        self.assertIn("| 1% | csf cubic hdx 1, 25 across | 0.30% | 0.5 |", every)           # the lucky run, every run
+        self.assertIn("| 1% | csf wendland_c2 hdx 1.5, 50 across | 0.40% | 10.0 |", converging)  # the converging one
+        self.assertIn("| 10% | csf wendland_c2 hdx 1.5, 25 across | 6.00% | 1.0 |", converging)
+        self.assertIn("1 of 2 configurations converge: csf wendland_c2 hdx 1.5; in 1 the error grows", text)
+        self.assertIn("t_end = 2, μ = 0.05", text)
+        self.assertTrue((tmp / "eq.png").exists() and (tmp / "eq.csv").exists())
+        none = accuracy_cost.section("equilibrium_rod", runs[:1], "one", tmp)
+        self.assertIn("| 1% | none reaches it | | | | | |", none)
+
+
+class Demote(unittest.TestCase):
+    def test_a_section_is_shifted_so_its_first_heading_is_at_the_level_asked_and_the_rest_keep_their_depth(self):
+        self.assertEqual(make_report.demote_to("# A\ntext\n## B", 2), "## A\ntext\n### B")
+        self.assertEqual(make_report.demote_to("## A\n### B", 2), "## A\n### B")
+        self.assertEqual(make_report.demote_to("### A\n#### B", 2), "### A\n#### B")  # never promoted
+        self.assertEqual(make_report.demote_to("no heading", 2), "no heading")
+
+
+class Provenance(unittest.TestCase):
+    def test_the_runs_of_one_accuracy_cost_study_share_a_row_and_other_results_keep_their_own(self):
+        tmp = pathlib.Path(tempfile.mkdtemp())
+        used = {"rod": ("stored", study(tmp / "rod", [], command="morris_study rod"), None)}
+        for name in ("r1", "r2", "r3"):
+            used[name] = ("stored", study(tmp / "cost" / name, [], command=f"morris_study {name}"), "accuracy_cost_x")
+        rows = make_report.provenance_table(used)[2:]
+        self.assertEqual(len(rows), 2)
+        self.assertIn("| rod | stored: ", rows[0])
+        self.assertTrue(rows[1].startswith("| accuracy_cost_x (3 runs) | stored: "), rows[1])
+        self.assertIn(str(tmp / "cost") + "`", rows[1])
 
 
 if __name__ == "__main__":

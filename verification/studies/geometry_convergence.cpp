@@ -4,12 +4,16 @@
 // interface), the error of the interface-averaged curvature, at a sequence of resolutions dx
 // halving either at fixed hdx or at fixed h, and the observed orders between them.
 //
-//   geometry_convergence --out DIR [--subset fast|full] [--threads N]
+//   geometry_convergence --out DIR [--subset fast|full|cost|cost_fast] [--threads N]
 //
 // writes DIR/geometry_errors.csv (one row per case, resolution, curvature form and subset) and
 // DIR/geometry_orders.csv (observed order of each error between successive resolutions, and the
 // least-squares slope over all of them). Nothing is asserted here: the gates are in
 // verification/test_interface_*.cpp. "fast" is the subset that ctest runs as a unit test.
+// "cost" (and its short version "cost_fast") is the accuracy-cost study's circle (issue 7;
+// reports/accuracy_cost.py): the lattice disc over kernel x hdx x curvature form x resolution, each
+// row of DIR/geometry_cost.csv the errors and the cost of one evaluation (geometry_case.hpp:
+// CaseCost; run it with --threads 1), and no orders.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -50,6 +54,7 @@ struct Sweep {
   std::vector<CurvatureForm> forms;
   std::vector<Series> series;
   std::vector<Real> reliable_eps{0.01};  // in units of 1 / h_normal
+  Real batch_seconds = 0;                // > 0: each stage timed in batches this long (the cost subsets)
 };
 
 const ArrangementSpec lattice{Arrangement::lattice};
@@ -129,7 +134,22 @@ std::vector<Sweep> full_sweeps() {
   return {circle, circle_eps, flat, sine, sphere};
 }
 
-// One measured row, as written to geometry_errors.csv.
+// The accuracy-cost study's circle: the lattice disc, the difference normal (the scene's
+// default), every kernel and curvature form, hdx 1 to 3, 1/dx = 40 to 320.
+std::vector<Sweep> cost_sweeps(bool fast) {
+  Sweep circle;
+  circle.shape_2d = [] { return centred_ball<2>(); };
+  circle.arrangements = {lattice};
+  circle.normals = {NormalVariant::difference};
+  circle.kernels = fast ? std::vector<KernelType>{KernelType::cubic, KernelType::quintic, KernelType::wendland_c2}
+                        : all_kernels;
+  circle.forms = fast ? std::vector<CurvatureForm>{CurvatureForm::morris_corrected, CurvatureForm::adami2010} : all_forms;
+  circle.series = fast ? fixed_hdx_series({1.0, 1.5}, {40, 80}) : fixed_hdx_series({1.0, 1.5, 2.0, 3.0}, {40, 80, 160, 320});
+  circle.batch_seconds = fast ? 0.01 : 0.05;
+  return {circle};
+}
+
+// One measured row, as written to geometry_errors.csv (geometry_cost.csv: with the cost).
 struct Row {
   std::string shape, arrangement, kernel, normal, curvature, series;
   Real series_hdx_normal, series_hdx_curvature;  // the series' hdx at its coarsest dx
@@ -139,6 +159,7 @@ struct Row {
   std::string subset;
   Real kappa_scale;
   GeometryErrors e;
+  CaseCost cost;
 };
 
 constexpr const char* errors_header =
@@ -158,6 +179,28 @@ std::string csv_row(const Row& r) {
                 static_cast<long long>(r.spurious), r.subset.c_str(),
                 static_cast<long long>(r.e.count), r.kappa_scale, r.e.angle_l2, r.e.angle_linf, r.e.kappa_l2,
                 r.e.kappa_linf, r.e.kappa_level_l2, r.e.kappa_level_linf, r.e.kappa_mean_error);
+  return text;
+}
+
+// The cost columns of geometry_cost.csv: wall_seconds and cpu_seconds are those of one evaluation
+// (the normal stage and the row's curvature form), calls_* the calls per timed batch.
+constexpr const char* cost_header =
+    ",pairs_normal,pairs_curvature,calls_normal,calls_curvature,wall_seconds_normal,wall_seconds_curvature,wall_seconds,"
+    "cpu_seconds";
+
+std::string cost_columns(const CaseCost& c) {
+  char text[512];
+  std::snprintf(text, sizeof text, ",%lld,%lld,%lld,%lld,%.6g,%.6g,%.6g,%.6g\n", static_cast<long long>(c.pairs_normal),
+                static_cast<long long>(c.pairs_curvature), static_cast<long long>(c.normals.calls),
+                static_cast<long long>(c.curvature.calls), c.normals.wall_seconds, c.curvature.wall_seconds,
+                c.normals.wall_seconds + c.curvature.wall_seconds, c.normals.cpu_seconds + c.curvature.cpu_seconds);
+  return text;
+}
+
+// One row of the errors file (with the cost columns when the sweep is timed).
+std::string output_row(const Row& r, bool timed) {
+  std::string text = csv_row(r);
+  if (timed) text.replace(text.size() - 1, 1, cost_columns(r.cost));
   return text;
 }
 
@@ -212,17 +255,18 @@ void run_resolution(const Sweep& sweep, const ExactInterface<Dim>& shape, Geomet
                     std::vector<Row>& rows, std::FILE* errors) {
   for (NormalVariant normal : sweep.normals) {
     c.normal = normal;
-    for (const CaseResult& result : run_case(shape, c, sweep.forms)) {
+    for (const CaseResult& result : run_case(shape, c, sweep.forms, sweep.batch_seconds)) {
       Row row{shape.name(), arrangement_name(c.arrangement), std::string(kernel_name(c.kernel)),
               normal_variant_name(normal), curvature_form_name(result.curvature),
               series.fixed_h ? "fixed_h" : "fixed_hdx", series.hdx_normal, series.hdx_curvature, c.reliable_eps,
               c.hdx_normal, c.hdx_curvature, c.dx, result.particles, result.spurious, "reliable",
-              shape.curvature_scale(), result.reliable};
+              shape.curvature_scale(), result.reliable, result.cost};
       rows.push_back(row);
       row.subset = "near";
       row.e = result.near;
       rows.push_back(row);
-      std::fputs((csv_row(rows[rows.size() - 2]) + csv_row(rows.back())).c_str(), errors);
+      const bool timed = sweep.batch_seconds > 0;
+      std::fputs((output_row(rows[rows.size() - 2], timed) + output_row(rows.back(), timed)).c_str(), errors);
     }
   }
   std::fflush(errors);
@@ -259,7 +303,8 @@ int main(int argc, char** argv) {
   std::string out_dir, subset = "full";
   int threads = 0;
   app.add_option("--out", out_dir, "output folder")->required();
-  app.add_option("--subset", subset, "fast (the ctest subset) or full")->check(CLI::IsMember({"fast", "full"}));
+  app.add_option("--subset", subset, "fast (the ctest subset), full, or the accuracy-cost circle: cost, cost_fast")
+      ->check(CLI::IsMember({"fast", "full", "cost", "cost_fast"}));
   app.add_option("--threads", threads, "OpenMP threads (default: OpenMP's)")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
@@ -267,24 +312,28 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   // The errors are written row by row to a temporary file (a long sweep can be watched there)
   // that takes its final name when the sweep is complete.
-  const std::filesystem::path dir(out_dir), errors_path = dir / "geometry_errors.csv";
+  const bool cost = subset.starts_with("cost");
+  const std::filesystem::path dir(out_dir), errors_path = dir / (cost ? "geometry_cost.csv" : "geometry_errors.csv");
   const std::vector<std::string> series_keys = {"shape", "arrangement", "kernel", "normal", "curvature", "series",
                                                 "series_hdx_normal", "series_hdx_curvature", "reliable_eps"};
   std::vector<std::string> error_keys = series_keys, order_keys = series_keys;
   error_keys.insert(error_keys.end(), {"dx", "subset"});
   order_keys.insert(order_keys.end(), {"subset", "metric", "dx_coarse", "dx_fine"});
+  using Tables = std::vector<sphst::cases::StudyTable>;
   sphst::cases::StudyRecord record(dir, "geometry_convergence_" + subset, argc, argv,
-                                   {{"geometry_errors.csv", error_keys, "the errors of one form on one arrangement at one dx"},
-                                    {"geometry_orders.csv", order_keys, "the observed order between two successive dx, or the least-squares fit from the coarsest to the finest"}});
+                                   cost ? Tables{{"geometry_cost.csv", error_keys,
+                                                  "the errors of one form at one dx and the wall and CPU seconds of one evaluation"}}
+                                        : Tables{{"geometry_errors.csv", error_keys, "the errors of one form on one arrangement at one dx"},
+                                                 {"geometry_orders.csv", order_keys, "the observed order between two successive dx, or the least-squares fit from the coarsest to the finest"}});
   const std::filesystem::path partial = sphst::temporary_sibling(errors_path);
   std::FILE* errors = std::fopen(partial.c_str(), "w");
   if (!errors) {
     std::fprintf(stderr, "geometry_convergence: cannot create %s\n", partial.c_str());
     return 1;
   }
-  std::fprintf(errors, "%s\n", errors_header);
+  std::fprintf(errors, "%s%s\n", errors_header, cost ? cost_header : "");
   std::vector<Row> rows;
-  for (const Sweep& sweep : subset == "fast" ? fast_sweeps() : full_sweeps()) {
+  for (const Sweep& sweep : cost ? cost_sweeps(subset == "cost_fast") : subset == "fast" ? fast_sweeps() : full_sweeps()) {
     if (sweep.dim == 2) run_sweep<2>(sweep, *sweep.shape_2d(), rows, errors);
     else run_sweep<3>(sweep, *sweep.shape_3d(), rows, errors);
   }
@@ -294,7 +343,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   sphst::commit_temporary(partial, errors_path);
-  sphst::write_file_atomically(dir / "geometry_orders.csv", orders_csv(rows));
+  if (!cost) sphst::write_file_atomically(dir / "geometry_orders.csv", orders_csv(rows));
   record.complete();
   std::fprintf(stderr, "geometry_convergence (%s): %zu rows in %.1f s; wrote %s\n", subset.c_str(), rows.size(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
