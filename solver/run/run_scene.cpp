@@ -8,13 +8,13 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
-#include <sstream>
 
 #include "core/content_hash.hpp"
 #include "io/atomic_file.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
 #include "run/diagnostics.hpp"
+#include "run/fixed_time_step.hpp"
 #include "run/progress.hpp"
 #include "run/blow_up.hpp"
 #include "run/simulation.hpp"
@@ -24,26 +24,6 @@ namespace sphst {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string format_ratio(Real dt, const TimeStepLimit& limit) {
-  std::ostringstream out;
-  out << "dt = " << dt << " exceeds the " << limit.name << " limit " << limit.dt << " (ratio " << dt / limit.dt << ")";
-  return out.str();
-}
-
-// A fixed dt above a stability limit at the initial state is an error naming the limit and
-// the ratio, unless the scene allows it (then a warning): stability studies do that on purpose.
-template <int Dim>
-void check_fixed_time_step(const SceneConfig& scene, Simulation<Dim>& sim, Real max_speed) {
-  if (!scene.dt) return;
-  for (const TimeStepLimit& limit : sim.time_step_limits(max_speed)) {
-    if (*scene.dt <= limit.dt) continue;
-    if (!scene.time.allow_unstable_dt)
-      throw SceneError(scene.file, "time.dt",
-                       format_ratio(*scene.dt, limit) + "; set [time] allow_unstable_dt = true for a stability study");
-    std::fprintf(stderr, "sphst: warning: %s (allowed by allow_unstable_dt)\n", format_ratio(*scene.dt, limit).c_str());
-  }
-}
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -70,7 +50,7 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
   // Everything that can fail on the input fails here, before the output folder is touched.
   Simulation<Dim> sim(scene, make_particles<Dim>(scene));
   Diagnostics diagnostics = sim.diagnostics();
-  check_fixed_time_step(scene, sim, diagnostics.max_speed);
+  check_fixed_time_step(scene, sim.time_step_limits(diagnostics.max_speed));
 
   prepare_output_folder(options.out_dir, options.overwrite);
   RunSummary summary;
