@@ -2,10 +2,14 @@
 # than their program and scenes) and writes reports/out/report.md, report.html and the figures.
 # REPORT_QUICK=1 make report: the quick version; REPORT_RESULTS=reports/results make report: the
 # stored results in place of running their studies.
+set(REPORT_PROGRAMS morris_study static_interface_study geometry_convergence)
+if(TARGET stability_study)  # the stability map (verification/stability)
+  list(APPEND REPORT_PROGRAMS stability_study)
+endif()
 add_custom_target(report
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report.py --build ${CMAKE_BINARY_DIR}
           --out ${CMAKE_CURRENT_SOURCE_DIR}/out
-  DEPENDS morris_study static_interface_study geometry_convergence
+  DEPENDS ${REPORT_PROGRAMS}
   USES_TERMINAL VERBATIM)
 
 # The quick report and the quick scorecard end to end (label "report"; a few minutes), and the

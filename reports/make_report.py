@@ -18,6 +18,8 @@ import argparse
 import concurrent.futures
 import dataclasses
 import datetime
+import itertools
+import json
 import os
 import pathlib
 import shutil
@@ -31,13 +33,14 @@ from study_io import read_record, read_rows, table_path
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
 REPORTS = SOURCE / "reports"
+USAGE = "usage.json"  # beside a study's results: the wall and CPU seconds of its process as run_study saw them
 
 
 @dataclasses.dataclass
 class Study:
     name: str                 # folder under OUT/studies
     record: str               # the "study" its provenance.json names (full mode)
-    program: str              # under BUILD/verification
+    program: str              # its path under BUILD/verification
     args: list                # "{dir}" stands for the output folder
     quick_args: list = None   # None: not part of the quick report
     quick_record: str = None  # the record's name in quick mode, when not record + "_quick"
@@ -70,6 +73,45 @@ STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c,
           quick_record="geometry_convergence_fast", section="geometry"),
 ]
 
+# Accuracy against cost (reports/accuracy_cost.py): one morris_study run per configuration, under its own record
+# name (accuracy_cost_CASE, never read as the Morris study), and the geometry study's timed subset for the circle.
+ACCURACY_COST_MU = {"oscillating_rod": "0.05"}  # the viscosity whose exact period (viscous_rod.py) the fits approach
+ACCURACY_COST_GRID = {  # (models, kernels, hdx, resolutions): products, their union is the grid
+    "equilibrium_rod": [(("csf", "singularity_free", "stress"), ("cubic", "quintic", "wendland_c2", "wendland_c4"),
+                         ("1.0", "1.5"), (25, 50))],
+    "oscillating_rod": [(("csf", "singularity_free"), ("cubic", "quintic", "wendland_c2"), ("1.0", "1.5"), (25, 50)),
+                        # 100 across: not the quintic (an estimated 7 CPU minutes a run, 8 x its 50-across run: left out)
+                        (("csf", "singularity_free"), ("cubic", "wendland_c2"), ("1.5",), (100,))],
+}
+ACCURACY_COST_QUICK = {("csf", "cubic", "1.5", 25), ("csf", "wendland_c2", "1.5", 25)}  # per case, the quick report's runs
+
+
+def grid_configurations(products):
+    return list(dict.fromkeys(itertools.chain.from_iterable(itertools.product(*p) for p in products)))
+
+
+def accuracy_cost_run(case, model, kernel, hdx, n, prefix=""):
+    """The morris_study run of one configuration of a case's accuracy-cost study (folder prefix + NAME)."""
+    record = f"accuracy_cost_{case}"
+    args = [case, "{dir}", "--model", model, "--kernel", kernel, "--hdx", hdx, "--resolution", str(n)]
+    args += ["--mu", ACCURACY_COST_MU[case]] if case in ACCURACY_COST_MU else []
+    quick = (model, kernel, hdx, n) in ACCURACY_COST_QUICK
+    return Study(f"{prefix}{model}_{kernel}_hdx{hdx}_n{n}", record, "morris_study", args + ["--study", record],
+                 args + ["--quick", "--study", record + "_quick"] if quick else None,
+                 inputs=(f"scenes/morris/{case}.toml",), section=record)
+
+
+ACCURACY_COST_CIRCLE = Study("accuracy_cost_circle", "geometry_convergence_cost", "geometry_convergence",
+                             ["--subset", "cost", "--threads", "1", "--out", "{dir}"],
+                             ["--subset", "cost_fast", "--threads", "1", "--out", "{dir}"],
+                             quick_record="geometry_convergence_cost_fast", section="accuracy_cost_circle")
+STUDIES += [accuracy_cost_run(case, *c, prefix=f"accuracy_cost_{case}/")
+            for case, grid in ACCURACY_COST_GRID.items() for c in grid_configurations(grid)] + [ACCURACY_COST_CIRCLE]
+
+# The stability map (verification/stability/study_main.cpp; its section: reports/stability_map.py --section OUT DIR).
+STUDIES.append(Study("stability", "stability_map", "stability/stability_study", ["{dir}", "--jobs", "2"], ["{dir}", "--quick"],
+                     inputs=("scenes/morris/equilibrium_rod.toml",), section="stability"))
+
 
 def stored_results(results_dir):
     """{record study name: [folders]} of the complete results below results_dir."""
@@ -99,24 +141,45 @@ def run_study(study, build, directory, quick, lock):
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
     command = study.command(build, directory, quick)
-    start = time.time()
-    with open(directory.parent / f"{study.name}.log", "w") as log:
+    start, load = time.time(), os.getloadavg()
+    with open(directory.parent / f"{directory.name}.log", "w") as log:
         process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                                    env=dict(os.environ, OMP_NUM_THREADS="1"))
         for line in process.stdout:
             log.write(line)
             with lock:
                 print(f"[{study.name}] {line.rstrip()}", flush=True)
-        status = process.wait()
+        status, cpu = wait_with_cpu(process)
+    usage = {"wall_seconds": round(time.time() - start, 3), "cpu_seconds": round(cpu, 3), "niceness": os.nice(0),
+             "load_average_start": load[0], "load_average_end": os.getloadavg()[0]}
+    (directory / USAGE).write_text(json.dumps(usage) + "\n")
     with lock:
-        print(f"[{study.name}] finished ({'ok' if status == 0 else f'exit status {status}'}) in {time.time() - start:.0f} s",
-              flush=True)
+        print(f"[{study.name}] finished ({'ok' if status == 0 else f'exit status {status}'}) in {usage['wall_seconds']:.0f} s "
+              f"({cpu:.0f} s CPU)", flush=True)
     return status
+
+
+def wait_with_cpu(process):
+    """(exit status, user + system CPU seconds) of a finished child process."""
+    _, raw, rusage = os.wait4(process.pid, 0)
+    process.returncode = os.waitstatus_to_exitcode(raw)
+    return process.returncode, rusage.ru_utime + rusage.ru_stime
+
+
+def group(study):
+    """The provenance table's row of a study's results: one per accuracy-cost study, else its own (None)."""
+    return study.section if study.section.startswith("accuracy_cost_") else None
 
 
 def demote(markdown, levels=1):
     """Headings one level down, so a section's own '#' title nests under the report's."""
     return "\n".join("#" * levels + line if line.startswith("#") else line for line in markdown.splitlines())
+
+
+def demote_to(markdown, level):
+    """Headings shifted so that the first is at the given level (the others keep their depth below it)."""
+    first = next((len(line) - len(line.lstrip("#")) for line in markdown.splitlines() if line.startswith("#")), level)
+    return demote(markdown, max(0, level - first))
 
 
 def run_section(script, arguments):
@@ -137,14 +200,80 @@ def study_wall_seconds(directory):
 
 
 def provenance_table(used):
+    """One row per result; the results of a group (the runs of one accuracy-cost study) in one row."""
     lines = ["| study | results | status | commit | wall s | command |", "|---|---|---|---|---|---|"]
-    for name, (how, directory) in used.items():
-        record = read_record(directory) or {}
-        commit = record.get("provenance", {}).get("git_commit", "?")[:12]
-        shown = os.path.relpath(directory, SOURCE) if directory.is_relative_to(SOURCE) else directory
-        lines.append(f"| {name} | {how}: `{shown}` | {record.get('status', '?')} | {commit} | "
-                     f"{study_wall_seconds(directory):.0f} | `{record.get('command', '?')}` |")
+    rows = {}
+    for name, (how, directory, group) in used.items():
+        rows.setdefault((group or name, how), []).append(directory)
+    for (name, how), directories in rows.items():
+        records = [read_record(d) or {} for d in directories]
+        commits = ", ".join(sorted({r.get("provenance", {}).get("git_commit", "?")[:12] for r in records}))
+        statuses = ", ".join(sorted({r.get("status", "?") for r in records}))
+        where = directories[0] if len(directories) == 1 else pathlib.Path(os.path.commonpath(directories))
+        shown = os.path.relpath(where, SOURCE) if where.is_relative_to(SOURCE) else where
+        command = records[0].get("command", "?")
+        if len(directories) > 1:
+            name, command = f"{name} ({len(directories)} runs)", f"{command}` and the other runs' `…"
+        lines.append(f"| {name} | {how}: `{shown}` | {statuses} | {commits} | "
+                     f"{sum(study_wall_seconds(d) for d in directories):.0f} | `{command}` |")
     return lines
+
+
+def accuracy_cost_section(out, section_dirs):
+    """The accuracy-cost studies' sections (accuracy_cost.py --section), those of the plan only."""
+    studies = [s for s in section_dirs if s.startswith("accuracy_cost_")]
+    for section in studies:
+        run_section("accuracy_cost.py", ["--section", section.removeprefix("accuracy_cost_"), out] + section_dirs[section])
+    if not studies:
+        return []
+    return ["## Accuracy against cost", "",
+            "For each case with an exact answer, the error of every configuration (surface-tension model or curvature "
+            "form, kernel, hdx, resolution) against its cost, the Pareto front (the configurations no other one beats in "
+            "both), and for a few target errors the cheapest configuration that reaches it (`reports/accuracy_cost.py`). "
+            "Time is measured on one thread (OMP_NUM_THREADS=1); the CPU seconds of the run's process where they were "
+            "recorded (make_report's runner saves them in usage.json; the circle's study measures them itself), else "
+            "its wall seconds. The machine-independent cost is particle-steps (steps × particles to the same simulated "
+            "time) for the drops, the neighbour pairs of the normal and curvature supports for the circle. A "
+            "configuration converges when its error falls at every refinement; the lucky coarse points of the others "
+            "are drawn hollow and tabulated apart.", ""] + \
+        [demote((out / f"{section}.md").read_text(), 1) for section in studies] + [""]
+
+
+MEASUREMENTS = REPORTS / "results"  # the stored speed and precision measurements (not studies make_report runs)
+
+
+def speed_precision_section(out):
+    """The stored speed measurements (reports/results/speed: benchmarks/loop_bound.py's tables) and the precision
+    study (reports/results/precision, rendered by precision_study.py --section): measurements of one machine on one
+    day, shown as stored, never rerun by make_report."""
+    speed, precision = MEASUREMENTS / "speed", MEASUREMENTS / "precision"
+    if not (precision / "precision.json").exists():
+        return []
+    run_section("precision_study.py", ["--section", out, precision])
+    lines = ["## Speed and precision (stored measurements)", "",
+             "Measured once on the 2-core machine of the suite's CI (`reports/results/speed/README.md` gives the commands; "
+             "`make report` does not rerun benchmarks: speed is measured, never asserted, and a shared machine gives "
+             "other numbers on another day).", ""]
+    for table in sorted(speed.glob("loop_bound_*.md")):  # a title line, then a heading per kernel
+        title, *rest = table.read_text().splitlines()
+        lines += [f"### {title}", "", demote_to("\n".join(rest), 4), ""]
+    return lines + [demote_to((out / "precision.md").read_text(), 3), ""]
+
+
+def stability_section(out, directories):
+    """The stability map's section (stability_map.py --section OUT DIR) from its first complete result; [] when
+    there is none or the script is missing."""
+    complete = [d for d in directories if (read_record(d) or {}).get("status") == "complete"]
+    if not complete or not (REPORTS / "stability_map.py").exists():
+        print("make_report: no stability section (no complete stability result, or reports/stability_map.py missing)",
+              flush=True)
+        return []
+    if len(complete) > 1:
+        print(f"make_report: {len(complete)} stability results; the section reads {complete[0]}", flush=True)
+    run_section("stability_map.py", ["--section", out, complete[0]])
+    text = (out / "stability_map.md").read_text()
+    figure = [] if "stability_map.png" in text else ["![stability map](stability_map.png)", ""]
+    return [demote_to(text, 2), ""] + figure
 
 
 def write_html(markdown_text, path):
@@ -178,14 +307,14 @@ def main():
         record = study.record_name(args.quick)
         if record in stored:
             for directory in stored[record]:
-                used[f"{record} ({directory.name})"] = ("stored", directory)
+                used[f"{record} ({directory.name})"] = ("stored", directory, group(study))
             continue
         directory = out / "studies" / study.name
         if reusable(study, build, directory, args.quick):
-            used[study.name] = ("reused", directory)
+            used[study.name] = ("reused", directory, group(study))
         else:
             to_run.append(study)
-            used[study.name] = ("run now", directory)
+            used[study.name] = ("run now", directory, group(study))
     print(f"make_report: {'quick' if args.quick else 'full'} report into {out}: {len(to_run)} studies to run"
           f" ({', '.join(s.name for s in to_run) or 'none'}), {len(used) - len(to_run)} results reused", flush=True)
     lock = threading.Lock()
@@ -205,9 +334,12 @@ def main():
     run_section("plot_geometry_convergence.py", [section_dirs["geometry"][0], out])
     run_section("static_interface_report.py", [out] + section_dirs["static_interface"])
     run_section("morris_report.py", [out] + section_dirs["morris"])
+    accuracy_cost = accuracy_cost_section(out, section_dirs)
+    stability = stability_section(out, section_dirs.get("stability", []))
+    speed_precision = speed_precision_section(out)
 
     elapsed = time.time() - start
-    study_hours = sum(study_wall_seconds(directory) for _, directory in used.values()) / 3600
+    study_hours = sum(study_wall_seconds(directory) for _, directory, _ in used.values()) / 3600
     md = ["# sphst verification report", "",
           f"{'Quick' if args.quick else 'Full'} report, made {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M UTC} "
           f"by `reports/make_report.py` in {elapsed:.0f} s ({len(to_run)} studies run, the others reused or stored); "
@@ -222,6 +354,9 @@ def main():
            "![energy](static_interface_energy.png)", ""]
     md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]
     md += [f"![{p.stem}]({p.name})" for p in sorted(out.glob("geometry_circle_*.png"))] + [""]
+    md += accuracy_cost
+    md += stability
+    md += speed_precision
     md += ["## Provenance of the results", ""] + provenance_table(used) + [""]
     text = "\n".join(md) + "\n"
     (out / "report.md").write_text(text)

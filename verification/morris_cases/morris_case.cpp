@@ -9,6 +9,7 @@
 
 #include "case_loop.hpp"
 #include "case_scene.hpp"
+#include "run/fixed_time_step.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "setup/scene_domain.hpp"
@@ -43,9 +44,7 @@ std::string DropCaseConfig::label() const {
   return name;
 }
 
-namespace {
-
-SceneConfig case_scene(const DropCaseConfig& config) {
+SceneConfig drop_case_scene(const DropCaseConfig& config) {
   SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/morris" /
                                           (std::string(drop_case_name(config.drop_case)) + ".toml"));
   cases::override_surface_tension(doc, config.model, doc.get<double>("physics.surface_tension.sigma"));
@@ -54,8 +53,11 @@ SceneConfig case_scene(const DropCaseConfig& config) {
   cases::override_number(doc, "discretization.dx", 1.0 / config.particles_across);
   if (config.mu) cases::override_viscosity(doc, *config.mu);
   if (config.t_end) cases::override_number(doc, "time.t_end", *config.t_end);
+  for (const std::string& o : config.overrides) doc.apply_override(o);
   return read_scene_config(doc);
 }
+
+namespace {
 
 // The drop's nominal radius: the disc's, or the equal-area circle's for the square.
 Real nominal_radius(const SceneConfig& scene) {
@@ -73,26 +75,32 @@ Vec<2> nominal_center(const SceneConfig& scene) {
 // Measures the drop (phase 1) in the frame of its centroid; positions by minimum image from the
 // nominal centre, so a drop across the periodic boundary is measured whole.
 DropSample measure(const Simulation<2>& sim, const Domain<2>& domain, const Diagnostics& d, Real t, const Vec<2>& center,
-                   Real radius, Real support) {
+                   Real radius, Real support, Real dx) {
   const auto& p = sim.particles();
   const auto n = static_cast<std::size_t>(p.owned);
   Vec<2> centroid = Vec<2>::Zero();
-  Real drop_mass = 0, speed_sum = 0;
+  Real drop_mass = 0, drop_volume = 0, speed_sum = 0;
   for (std::size_t a = 0; a < n; ++a) {
     speed_sum += p.velocity[a].norm();
     if (p.phase[a] != 1) continue;
     centroid += p.mass[a] * domain.minimum_image(p.position[a] - center);
     drop_mass += p.mass[a];
+    drop_volume += p.mass[a] / p.density[a];
   }
   centroid /= drop_mass;
+  const Real dividing = std::sqrt(drop_volume / std::acos(-1.0)), margin = crossing_margin_dx * dx;
   Real xx = 0, yy = 0, x_min = 0, x_max = 0, corner = 0, quarter_x = 0, quarter_mass = 0;
-  Real p_in = 0, p_out = 0;
+  Real p_in = 0, p_out = 0, misplaced = 0;
   Index n_in = 0, n_out = 0;
+  int crossed = 0;
   for (std::size_t a = 0; a < n; ++a) {
     const Vec<2> r = domain.minimum_image(p.position[a] - center) - centroid;
     const Real distance = r.norm();
     if (distance < radius - support) p_in += p.pressure[a], ++n_in;
     if (distance > radius + support) p_out += p.pressure[a], ++n_out;
+    const Real wrong_side = p.phase[a] == 1 ? distance - dividing : dividing - distance;  // > 0: on the other phase's side
+    if (wrong_side > 0) misplaced += p.mass[a] / p.density[a] * wrong_side;
+    crossed += wrong_side > margin;
     if (p.phase[a] != 1) continue;
     xx += p.mass[a] * r[0] * r[0];
     yy += p.mass[a] * r[1] * r[1];
@@ -112,13 +120,16 @@ DropSample measure(const Simulation<2>& sim, const Domain<2>& domain, const Diag
   s.quarter_com_x = quarter_mass > 0 ? quarter_x / quarter_mass : 0;
   s.equivalent_radius = std::sqrt(2 * (xx + yy) / drop_mass);
   s.corner_radius = corner;
+  s.dividing_radius = dividing;
+  s.crossed = crossed;
+  s.transition_width = std::sqrt(misplaced / (std::acos(-1.0) * dividing));  // DropSample::transition_width
   return s;
 }
 
 }  // namespace
 
 DropCaseResult run_drop_case(const DropCaseConfig& config) {
-  const SceneConfig scene = case_scene(config);
+  const SceneConfig scene = drop_case_scene(config);
   Simulation<2> sim(scene, make_particles<2>(scene));
   const Domain<2> domain = make_domain<2>(scene);
   DropCaseResult result;
@@ -129,17 +140,22 @@ DropCaseResult run_drop_case(const DropCaseConfig& config) {
   result.mu = scene.phases[0].mu;
   result.sigma = scene.physics.surface_tension.sigma;
   result.particles = sim.particles().owned;
+  result.fixed_dt = scene.dt;
+  result.initial_limits = sim.time_step_limits(sim.diagnostics().max_speed);
+  check_fixed_time_step(scene, result.initial_limits);  // as `sphst run` does: a run past a limit by mistake reports garbage
   const Vec<2> center = nominal_center(scene);
   const auto start = std::chrono::steady_clock::now();
-  result.samples.push_back(measure(sim, domain, sim.diagnostics(), 0, center, result.radius, result.support));
+  result.samples.push_back(measure(sim, domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
   const cases::LoopEnd end = cases::run_case_loop(
       sim, scene.t_end, scene.time.blowup_ke_factor, {}, [&](Real t, long step, const Diagnostics& d, bool last) {
         if (step % config.record_every == 0 || last)
-          result.samples.push_back(measure(sim, domain, d, t, center, result.radius, result.support));
-      });
+          result.samples.push_back(measure(sim, domain, d, t, center, result.radius, result.support, result.dx));
+      },
+      scene.dt);
   result.steps = end.steps;
   result.blown_up = end.blow_up.has_value();
   result.blow_up_reason = end.blow_up.value_or("");
+  result.blow_up_particle = end.blow_up_particle;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -3,14 +3,18 @@
 // scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml run with a chosen
 // surface-tension model, kernel, hdx, resolution and viscosity, and the drop measured every
 // `record_every` steps: pressure jump, parasitic speeds, shape (deformation moment, x
-// semi-axis, quarter-drop centre of mass, equivalent radius). The analyses (time-averaged jump,
+// semi-axis, quarter-drop centre of mass, equivalent radius) and the sharpness of the interface
+// (particles across it, width of the colour transition). The analyses (time-averaged jump,
 // oscillation period) are separate functions of the recorded samples.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "kernels/kernel_type.hpp"
+#include "physics/time_step_limits.hpp"
 #include "scene/physics_config.hpp"
+#include "scene/scene_config.hpp"
 
 namespace sphst::morris_cases {
 
@@ -27,8 +31,20 @@ struct DropCaseConfig {
   std::optional<double> mu;     // both phases; the scene's when not given
   std::optional<double> t_end;  // the scene's when not given
   int record_every = 10;
+  // Further scene overrides in `sphst run --set` syntax, applied last (a stability study's sigma,
+  // sound speed, density or fixed dt: "time.dt=1e-4", "time.allow_unstable_dt=true"). A fixed
+  // time.dt is used as it is, whatever the limits; label() does not name these.
+  std::vector<std::string> overrides;
   std::string label() const;  // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50"
 };
+
+// A particle has crossed the interface when it lies more than this many dx on the wrong side of
+// the drop's dividing circle (DropSample::dividing_radius): the first layer of the other phase is
+// centred about dx/2 beyond the dividing circle and the second about 1.5 dx, so a crossed particle
+// sits among the other phase's second layer, beyond any re-packing of the interface layers (which
+// moves a particle by at most dx/2). The margin of the static-interface study
+// (surface_tension_cases/static_interface.hpp).
+inline constexpr double crossing_margin_dx = 1.5;
 
 struct DropSample {
   double t;
@@ -39,6 +55,14 @@ struct DropSample {
   double quarter_com_x;        // x - xc of the centre of mass of the drop's quarter x > xc, y > yc
   double equivalent_radius;    // sqrt(2 <|x - xc|^2>): R for a disc
   double corner_radius;        // largest |x - xc| over the drop (a square's corner, a circle's R)
+  double dividing_radius;      // R_d = sqrt(V_drop / pi), V_drop = sum of m / rho over the drop: the equal-area circle
+  int crossed;                 // particles more than crossing_margin_dx dx on the wrong side of R_d
+  // rms width of the radial colour transition: the phase fraction f(r) falls from 1 to 0 across
+  // the interface, and the variance of -f'(r) about R_d is 2 int (r - R_d)(f - H(R_d - r)) dr (by
+  // parts); with the area element 2 pi R_d dr it is, over the particles on the wrong side of R_d,
+  // sum V |r - R_d| / (pi R_d). Zero for a sharp interface whatever the lattice; dx when about half
+  // of the particle pairs either side of the interface have swapped.
+  double transition_width;
 };
 
 struct DropCaseResult {
@@ -49,10 +73,16 @@ struct DropCaseResult {
   std::vector<DropSample> samples;
   bool blown_up = false;
   std::string blow_up_reason;
+  long blow_up_particle = -1;  // original id blow_up_reason blamed
+  std::optional<double> fixed_dt;                 // the scene's time.dt; nullopt: automatic
+  std::array<TimeStepLimit, 4> initial_limits{};  // sound, force, viscous, capillary at t = 0 (FORMULATION.md §5)
   long steps = 0;
   long particles = 0;
   double wall_seconds = 0;
 };
+
+// The scene a configuration runs: the case's scene file with the configuration's overrides.
+SceneConfig drop_case_scene(const DropCaseConfig& config);
 
 DropCaseResult run_drop_case(const DropCaseConfig& config);
 
