@@ -16,6 +16,16 @@ function(sphst_run_e2e name scene check_args)
 endfunction()
 # The default scene, shortened.
 sphst_run_e2e(flat_interface ${FLAT_SCENE} "" --set time.t_end=0.02 --set output.every=40)
+# The same with the single-precision program (SPHST_FLOAT): the same contract, its invariants to
+# float round-off (check_run_output reads the run's real from summary.json).
+if(TARGET sphst_f32)
+  add_test(NAME e2e.flat_interface_f32.run
+           COMMAND sphst_f32 run ${FLAT_SCENE} --out ${E2E_DIR}/flat_interface_f32 --overwrite --threads 2
+                   --set time.t_end=0.02 --set output.every=40)
+  set_tests_properties(e2e.flat_interface_f32.run PROPERTIES LABELS e2e FIXTURES_SETUP flat_interface_f32)
+  add_test(NAME e2e.flat_interface_f32.output COMMAND check_run_output ${E2E_DIR}/flat_interface_f32)
+  set_tests_properties(e2e.flat_interface_f32.output PROPERTIES LABELS e2e FIXTURES_REQUIRED flat_interface_f32)
+endif()
 # The remedy scene of the static-interface study runs (CSF: momentum not conserved by
 # construction, so only the run itself; its KE is gated by test_static_interface_gate).
 add_test(NAME e2e.static_interface_csf_mu001.run

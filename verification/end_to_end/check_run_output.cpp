@@ -88,11 +88,13 @@ int main(int argc, char** argv) {
   }
   const bool free_motion = argc == 3;
   const std::string dir = argv[1];
-  constexpr double eps = std::numeric_limits<double>::epsilon();
 
   // summary.json: the contract's keys, and the scene hash of the copied scene as run.
   std::ifstream summary_file(dir + "/summary.json");
   const nlohmann::json summary = nlohmann::json::parse(summary_file);
+  // The round-off unit of the run's arithmetic: its build's Real (a float build's sphst_f32).
+  const bool float_run = summary["provenance"].value("real", "double") == "float";
+  const double eps = float_run ? std::numeric_limits<float>::epsilon() : std::numeric_limits<double>::epsilon();
   for (const char* key : {"particles", "steps", "t_end", "wall_seconds", "particle_steps_per_second", "status"})
     check(summary.contains(key), std::string("summary.json has '") + key + "'");
   for (const char* key : {"git_commit", "compiler", "cxx_flags", "threads", "seeds", "scene_hash"})
@@ -176,6 +178,7 @@ int main(int argc, char** argv) {
     // x accumulates one rounding of size ~|x| eps per step (and per wrap).
     check(worst <= 4 * static_cast<double>(steps + 1) * eps * scale, "x(t) = x(0) + v t, worst error " + std::to_string(worst));
   }
-  if (failures == 0) std::cout << "check_run_output: all checks passed for " << dir << "\n";
+  if (failures == 0)
+    std::cout << "check_run_output: all checks passed for " << dir << " (" << (float_run ? "float" : "double") << " run)\n";
   return failures == 0 ? 0 : 1;
 }
