@@ -168,6 +168,17 @@ double mean_pressure_jump(const DropCaseResult& result, double t_from) {
   return count > 0 ? sum / count : NAN;
 }
 
+double late_max_speed(const DropCaseResult& result, double t_from) {
+  double speed = 0;
+  for (const DropSample& s : result.samples)
+    if (s.t >= t_from) speed = std::max(speed, s.max_speed);
+  return speed;
+}
+
+double capillary_number(const DropCaseResult& result, double t_from) {
+  return result.mu * late_max_speed(result, t_from) / result.sigma;
+}
+
 std::optional<double> period_from_crossings(const std::vector<double>& t, const std::vector<double>& y) {
   if (y.size() < 3) return std::nullopt;
   double mean = 0, lo = y[0], hi = y[0];

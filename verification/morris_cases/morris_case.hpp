@@ -89,6 +89,12 @@ DropCaseResult run_drop_case(const DropCaseConfig& config);
 // Mean pressure jump over the samples with t >= t_from.
 double mean_pressure_jump(const DropCaseResult& result, double t_from);
 
+// Largest max_speed over the samples with t >= t_from.
+double late_max_speed(const DropCaseResult& result, double t_from);
+
+// Capillary number mu max|v| / sigma of the parasitic flow over the samples with t >= t_from.
+double capillary_number(const DropCaseResult& result, double t_from);
+
 // Oscillation period of a sampled signal: twice the mean spacing of its crossings of its mean,
 // each located by linear interpolation; a crossing counts only when the signal passes from
 // beyond -b to beyond +b (b a quarter of its half-range), so quantisation noise (the x

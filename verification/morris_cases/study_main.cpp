@@ -124,10 +124,9 @@ int main(int argc, char** argv) {
         const DropCaseResult r = run_drop_case(c);
         const DropSample& last = r.samples.back();
         const double t_late = 0.5 * last.t;  // the second half of the run: past the start-up transient
-        double late_speed = 0;
+        const double late_speed = late_max_speed(r, t_late), Ca = capillary_number(r, t_late);
         std::vector<double> t, deformation, quarter, semi_axis;
         for (const DropSample& s : r.samples) {
-          if (s.t >= t_late) late_speed = std::max(late_speed, s.max_speed);
           t.push_back(s.t);
           deformation.push_back(s.deformation);
           quarter.push_back(s.quarter_com_x);
@@ -140,14 +139,14 @@ int main(int argc, char** argv) {
         std::printf("%-48s %-8s t %.3f  dp %.4f (sigma/R %.4f)  vmax(late) %.3e  Ca %.2e  R_eq %.4f  corner %.4f  "
                     "T_D %s  %.0f s\n",
                     c.label().c_str(), r.blown_up ? "BLOWN_UP" : "ok", last.t, jump, expected, late_speed,
-                    r.mu * late_speed / r.sigma, last.equivalent_radius, last.corner_radius,
+                    Ca, last.equivalent_radius, last.corner_radius,
                     T_D ? std::to_string(*T_D).c_str() : "-", r.wall_seconds);
         std::fflush(stdout);
         summary << c.label() << ',' << name << ',' << surface_tension_model<2>(model).name << ',' << kernel_name(c.kernel)
                 << ',' << c.hdx << ',' << n << ',' << r.dx << ',' << r.mu << ',' << r.sigma << ',' << r.radius << ','
                 << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.particles << ','
                 << r.wall_seconds << ',' << jump << ',' << expected << ',' << late_speed << ','
-                << r.mu * late_speed / r.sigma << ',' << last.equivalent_radius << ',' << last.corner_radius << ','
+                << Ca << ',' << last.equivalent_radius << ',' << last.corner_radius << ','
                 << optional_number(T_D) << ',' << optional_number(T_Q) << ',' << optional_number(T_X) << ','
                 << (drop_case == DropCase::oscillating_rod ? std::to_string(inviscid) : "") << '\n';
         for (const DropSample& s : r.samples)

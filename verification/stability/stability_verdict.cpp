@@ -25,10 +25,9 @@ Verdict judge(const morris_cases::DropCaseResult& run) {
   const auto& last = run.samples.back();
   const double t_half = 0.5 * last.t;  // the second half of the run: past the start-up transient
   Verdict v;
-  double late_speed = 0;
   for (const auto& s : run.samples) {
     if (s.t <= t_half) v.ke_early_max = std::max(v.ke_early_max, s.kinetic_energy);
-    else v.ke_late_max = std::max(v.ke_late_max, s.kinetic_energy), late_speed = std::max(late_speed, s.max_speed);
+    else v.ke_late_max = std::max(v.ke_late_max, s.kinetic_energy);
   }
   v.crossed_final = last.crossed;
   v.width_initial = first.transition_width;
@@ -36,7 +35,7 @@ Verdict judge(const morris_cases::DropCaseResult& run) {
   const double expected = run.sigma / run.radius;
   v.pressure_jump = morris_cases::mean_pressure_jump(run, t_half);
   v.pressure_jump_error = (v.pressure_jump - expected) / expected;
-  v.capillary_number = run.mu * late_speed / run.sigma;
+  v.capillary_number = morris_cases::capillary_number(run, t_half);
   if (run.blown_up) {
     v.status = Status::blown_up;
     return v;
