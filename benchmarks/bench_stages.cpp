@@ -21,27 +21,14 @@
 #include "interface/geometry_stages.hpp"
 #include "physics/fluid_model_impl.hpp"
 #include "run/simulation.hpp"
-#include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
+#include "target_scene.hpp"
 
 namespace sphst {
 namespace {
 
 constexpr const char* kernels[] = {"cubic", "quintic"};
 constexpr const char* models[] = {"csf", "singularity_free", "stress"};
-
-// The scene of the benchmark: the static flat interface (2D), or its 3D extrusion.
-template <int Dim>
-SceneConfig stage_scene(const char* kernel, const char* model) {
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
-  std::vector<std::string> overrides = {std::string("discretization.kernel=\"") + kernel + "\"",
-                                        std::string("physics.surface_tension={model=\"") + model + "\", sigma=1.0}"};
-  if constexpr (Dim == 3)
-    overrides.insert(overrides.end(), {"dim=3", "domain.min=[0.0, 0.0, 0.0]", "domain.max=[0.4, 1.0, 0.4]",
-                                       "domain.periodic=[true, true, true]", "discretization.dx=0.02"});
-  for (const std::string& o : overrides) doc.apply_override(o);
-  return read_scene_config(doc);
-}
 
 // The state is taken after this many steps: on the initial lattice every particle sees the same
 // neighbour geometry and any data-dependent branch is predicted perfectly, which a run's
@@ -58,7 +45,7 @@ struct StageState {
   Rates<Dim> rates;
 
   StageState(const char* kernel, const char* model, int threads)
-      : scene(stage_scene<Dim>(kernel, model)), grid(make_domain<Dim>(scene), FluidModel<Dim>(scene).support()) {
+      : scene(target_scene<Dim>(kernel, model, Dim == 2 ? 0.01 : 0.02)), grid(make_domain<Dim>(scene), FluidModel<Dim>(scene).support()) {
     omp_set_num_threads(threads);
     Simulation<Dim> sim(scene, make_particles<Dim>(scene));
     for (int step = 0; step < warm_steps; ++step) sim.step(Real(1.649e-4));  // the peer's fixed dt (issue 7)

@@ -15,23 +15,13 @@
 #include <string>
 
 #include "run/simulation.hpp"
-#include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
+#include "target_scene.hpp"
 
 namespace sphst {
 namespace {
 
 constexpr const char* kernels[] = {"cubic", "quintic"};
-
-SceneConfig target_scene(const char* kernel, double dx) {
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
-  char text[64];
-  std::snprintf(text, sizeof text, "discretization.dx=%.17g", dx);
-  for (const std::string& o : {std::string("discretization.kernel=\"") + kernel + "\"", std::string(text),
-                               std::string("physics.surface_tension={model=\"csf\", sigma=1.0}")})
-    doc.apply_override(o);
-  return read_scene_config(doc);
-}
 
 constexpr double peer_dx = 0.01, peer_dt = 1.649e-4;  // the peer's scene and fixed dt (issue 7)
 
@@ -52,7 +42,7 @@ void run_steps(benchmark::State& state, const SceneConfig& scene, double dt, int
 void BM_TargetStep(benchmark::State& state) {
   const char* kernel = kernels[state.range(0)];
   state.SetLabel(std::string(kernel) + " hdx 1.5 csf");
-  run_steps(state, target_scene(kernel, peer_dx), peer_dt, static_cast<int>(state.range(1)));
+  run_steps(state, target_scene<2>(kernel, "csf", peer_dx), peer_dt, static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
@@ -61,7 +51,7 @@ void BM_Scaling(benchmark::State& state) {
   const long nx = 2 * std::lround(std::sqrt(static_cast<double>(state.range(0)) / 8));  // even
   const double dx = 0.5 / static_cast<double>(nx);
   state.SetLabel("cubic hdx 1.5 csf");
-  run_steps(state, target_scene("cubic", dx), peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
+  run_steps(state, target_scene<2>("cubic", "csf", dx), peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_Scaling)
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
