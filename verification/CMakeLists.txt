@@ -37,6 +37,7 @@ function(sphst_case_library target folder)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies/studies.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/flow_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_end_to_end.cmake)

@@ -1,13 +1,16 @@
-// The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]`.
+// The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]
+// [--overwrite] [--restart DIR/checkpoint_NNNNNN.ckpt]`.
 #include <omp.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 #include "app/geometry_command.hpp"
+#include "io/checkpoint.hpp"
 #include "run/run_scene.hpp"
 #include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
@@ -26,26 +29,38 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   CLI::App* run = app.add_subcommand("run", "run a scene and write its output folder");
-  std::string scene_path, out_dir;
+  std::string scene_path, out_dir, restart;
   std::vector<std::string> overrides;
   int threads = default_threads();
   bool overwrite = false;
   run->add_option("scene", scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out_dir, "output folder")->required();
+  CLI::Option* out = run->add_option("--out", out_dir, "output folder (with --restart: the checkpoint's folder)");
   run->add_option("--set", overrides, "override a scene key, value in TOML syntax (e.g. discretization.hdx=1.5)");
   run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::PositiveNumber);
-  run->add_flag("--overwrite", overwrite, "replace the contents of a non-empty output folder");
+  CLI::Option* replace = run->add_flag("--overwrite", overwrite, "replace the contents of a non-empty output folder");
+  CLI::Option* resume = run->add_option("--restart", restart, "continue the run from this checkpoint, in its folder")
+                            ->check(CLI::ExistingFile)
+                            ->excludes(replace);
+  run->callback([&] {
+    if (out->count() == 0 && resume->count() == 0) throw CLI::RequiredError("--out");
+  });
 
   sphst::add_geometry_command(app);
 
   CLI11_PARSE(app, argc, argv);
 
+  // A file-size limit (RLIMIT_FSIZE) then fails the write with an error instead of killing us.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     sphst::SceneDocument document = sphst::SceneDocument::load(scene_path);
     for (const std::string& assignment : overrides) document.apply_override(assignment);
     const sphst::SceneConfig scene = sphst::read_scene_config(document);
     sphst::RunOptions options;
+    if (!restart.empty()) {
+      options.restart = restart;
+      if (out_dir.empty()) out_dir = std::filesystem::absolute(restart).parent_path().string();
+    }
     options.out_dir = out_dir;
     options.threads = threads;
     options.overwrite = overwrite;
@@ -57,11 +72,19 @@ int main(int argc, char** argv) {
                 << "; output up to the previous output step is intact in " << out_dir << "\n";
       return 3;
     }
+    if (!summary.interrupted_by.empty()) {
+      std::cerr << "sphst: " << summary.interrupted_by << ": stopped at step " << summary.steps << " (t = " << summary.t_end
+                << "); continue with --restart " << out_dir << "/" << summary.last_checkpoint << "\n";
+      return 128 + (summary.interrupted_by == "SIGTERM" ? SIGTERM : SIGINT);
+    }
     std::cerr << "sphst: " << summary.steps << " steps, " << summary.particles << " particles, "
               << summary.wall_seconds << " s; output in " << out_dir << "\n";
     return 0;
   } catch (const sphst::SceneError& e) {
     std::cerr << "sphst: error in scene: " << e.what() << "\n";
+    return 2;
+  } catch (const sphst::CheckpointError& e) {
+    std::cerr << "sphst: error in checkpoint: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sphst: error: " << e.what() << "\n";

@@ -29,6 +29,20 @@ struct InterfaceFields {
     unit_normal.resize(size);
     kappa.resize(size);
   }
+
+  // fn(name, array) for every array (a checkpoint stores them with the rates).
+  template <class Fn>
+  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
+  template <class Fn>
+  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
+
+ private:
+  template <class Self, class Fn>
+  static void visit_arrays(Self& f, Fn& fn) {
+    fn("volume", f.volume); fn("color_smoothed", f.color_smoothed); fn("normal", f.normal);
+    fn("normal_magnitude", f.normal_magnitude); fn("reliable", f.reliable); fn("unit_normal", f.unit_normal);
+    fn("kappa", f.kappa);
+  }
 };
 
 }  // namespace sphst

@@ -9,10 +9,14 @@ namespace sphst {
 
 void write_run_summary(const std::filesystem::path& dir, const RunSummary& s) {
   nlohmann::ordered_json j;
-  j["status"] = s.blow_up ? "blown_up" : "ok";
+  j["status"] = s.status();
+  if (!s.error.empty()) j["error"] = s.error;
   if (s.blow_up)
     j["blow_up"] = {{"step", s.blow_up->step}, {"time", s.blow_up->time},
                     {"particle", s.blow_up->particle}, {"reason", s.blow_up->reason}};
+  if (!s.interrupted_by.empty()) j["interrupted_by"] = s.interrupted_by;
+  if (!s.restarted_from.empty()) j["restarted_from"] = s.restarted_from;
+  if (!s.last_checkpoint.empty()) j["last_checkpoint"] = s.last_checkpoint;
   j["particles"] = s.particles;
   j["steps"] = s.steps;
   j["t_end"] = s.t_end;

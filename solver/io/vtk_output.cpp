@@ -86,8 +86,17 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
   return name;
 }
 
+PvdSeries::PvdSeries(std::filesystem::path dir, std::vector<Entry> entries)
+    : dir_(std::move(dir)), entries_(std::move(entries)) {
+  write();
+}
+
 void PvdSeries::add(Real time, const std::filesystem::path& file_name) {
   entries_.push_back({time, file_name});
+  write();
+}
+
+void PvdSeries::write() const {
   std::ostringstream xml;
   xml.precision(17);
   xml << "<?xml version=\"1.0\"?>\n"

@@ -16,15 +16,19 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
 
 class PvdSeries {
  public:
-  explicit PvdSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  // Adds a dataset and rewrites particles.pvd atomically.
-  void add(Real time, const std::filesystem::path& file_name);
-
- private:
   struct Entry {
     Real time;
     std::filesystem::path file;
   };
+  explicit PvdSeries(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  // A series that continues `entries` (a restart): particles.pvd is rewritten at once.
+  PvdSeries(std::filesystem::path dir, std::vector<Entry> entries);
+  // Adds a dataset and rewrites particles.pvd atomically.
+  void add(Real time, const std::filesystem::path& file_name);
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  void write() const;
   std::filesystem::path dir_;
   std::vector<Entry> entries_;
 };

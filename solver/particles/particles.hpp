@@ -35,11 +35,11 @@ struct Particles {
 
   Index size() const { return static_cast<Index>(id.size()); }
 
+  // fn(name, array) for every per-particle array, optional ones included (empty when unused).
   template <class Fn>
-  void for_each_array(Fn&& fn) {
-    fn(position); fn(velocity); fn(mass); fn(density); fn(pressure); fn(color); fn(phase); fn(id);
-    fn(internal_energy); fn(position0); fn(velocity0); fn(density0); fn(internal_energy0);
-  }
+  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
+  template <class Fn>
+  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
 
   // Sizes the arrays every scene has; the optional ones stay empty until a model asks.
   void resize(Index n) {
@@ -47,6 +47,15 @@ struct Particles {
     position.resize(size); velocity.resize(size); mass.resize(size); density.resize(size);
     pressure.resize(size); color.resize(size); phase.resize(size); id.resize(size);
     owned = n;
+  }
+
+ private:
+  template <class Self, class Fn>
+  static void visit_arrays(Self& p, Fn& fn) {
+    fn("position", p.position); fn("velocity", p.velocity); fn("mass", p.mass); fn("density", p.density);
+    fn("pressure", p.pressure); fn("color", p.color); fn("phase", p.phase); fn("id", p.id);
+    fn("internal_energy", p.internal_energy); fn("position0", p.position0); fn("velocity0", p.velocity0);
+    fn("density0", p.density0); fn("internal_energy0", p.internal_energy0);
   }
 };
 
@@ -56,7 +65,7 @@ template <int Dim>
 class ParticleReorderer {
  public:
   void apply(Particles<Dim>& particles, std::span<const Index> order) {
-    particles.for_each_array([&](auto& array) { permute(array, order); });
+    particles.for_each_array([&](const char*, auto& array) { permute(array, order); });
   }
 
  private:

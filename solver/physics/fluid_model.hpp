@@ -6,6 +6,7 @@
 // it needs.
 // evaluate() computes the rates at the current state; a term that is not selected runs no
 // loop and owns no array.
+#include <string>
 #include <vector>
 
 #include "interface/interface_fields.hpp"
@@ -29,6 +30,21 @@ struct Rates {
   std::vector<Real> force_pressure;     // the pressure the pressure force sees, when a model replaces p (p*)
   InterfaceFields<Dim> interface;       // colour, normals, curvature: surface tension only
   Real max_acceleration = 0;            // max |a| over owned particles, for the force limit
+
+  // fn(name, array) for every per-particle array, the interface geometry's included.
+  template <class Fn>
+  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
+  template <class Fn>
+  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
+
+ private:
+  template <class Self, class Fn>
+  static void visit_arrays(Self& r, Fn& fn) {
+    fn("acceleration", r.acceleration); fn("density_rate", r.density_rate); fn("xsph_velocity", r.xsph_velocity);
+    fn("shifting_velocity", r.shifting_velocity); fn("energy_rate", r.energy_rate);
+    fn("force_pressure", r.force_pressure);
+    r.interface.for_each_array([&](const char* name, auto& array) { fn((std::string("interface.") + name).c_str(), array); });
+  }
 };
 
 template <int Dim>

@@ -6,17 +6,21 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 
 #include "core/content_hash.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
+#include "run/blow_up.hpp"
 #include "run/diagnostics.hpp"
 #include "run/fixed_time_step.hpp"
+#include "run/interrupt.hpp"
+#include "run/output_folder.hpp"
 #include "run/progress.hpp"
-#include "run/blow_up.hpp"
 #include "run/simulation.hpp"
 #include "setup/make_particles.hpp"
 
@@ -24,6 +28,7 @@ namespace sphst {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr const char* copied_particle_file = "input_particles.csv";
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -32,93 +37,153 @@ std::string read_file(const std::filesystem::path& path) {
   return bytes;
 }
 
-void prepare_output_folder(const std::filesystem::path& dir, bool overwrite) {
+// The scene as the output folder records it: its particle file renamed to the copy beside it.
+SceneDocument scene_as_run(const SceneConfig& scene, const SceneDocument& document) {
+  SceneDocument as_run = document;
+  if (scene.particle_file) as_run.apply_override(std::string("particles.file='") + copied_particle_file + "'");
+  return as_run;
+}
+
+// A restart's checkpoint, checked against the scene and the output folder before anything is
+// touched: a run continues only from its own checkpoint, in its own folder.
+CheckpointFile open_restart(const std::filesystem::path& file, const SceneConfig& scene, const std::string& scene_hash,
+                            const std::filesystem::path& out_dir) {
+  CheckpointFile checkpoint(file, scene.dim);
+  if (checkpoint.cursor().scene_hash != scene_hash)
+    throw CheckpointError(file, "written by a run of another scene (scene hash " + checkpoint.cursor().scene_hash +
+                                    ", this scene as run " + scene_hash + "); restart with the scene.toml beside it");
   std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec)) {
-    if (!overwrite)
-      throw std::runtime_error("output folder " + dir.string() + " exists and is not empty (pass --overwrite to replace it)");
-    for (const auto& entry : std::filesystem::directory_iterator(dir)) std::filesystem::remove_all(entry.path());
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw std::runtime_error("cannot create output folder " + dir.string() + (ec ? ": " + ec.message() : ""));
+  if (!std::filesystem::equivalent(out_dir, std::filesystem::absolute(file).parent_path(), ec))
+    throw CheckpointError(file, "a restart continues the run in the checkpoint's own folder, not in " + out_dir.string());
+  return checkpoint;
+}
+
+template <int Dim>
+Simulation<Dim> make_simulation(const SceneConfig& scene, const std::optional<CheckpointFile>& checkpoint) {
+  if (!checkpoint) return Simulation<Dim>(scene, make_particles<Dim>(scene));
+  return Simulation<Dim>(scene, checkpoint->particles(),
+                         [&](Particles<Dim>& particles, Rates<Dim>& rates) { checkpoint->read_arrays(particles, rates); });
 }
 
 template <int Dim>
 RunSummary run(const SceneConfig& scene, const SceneDocument& document, const RunOptions& options) {
   omp_set_num_threads(options.threads);
-  // Everything that can fail on the input fails here, before the output folder is touched.
-  Simulation<Dim> sim(scene, make_particles<Dim>(scene));
-  Diagnostics diagnostics = sim.diagnostics();
-  check_fixed_time_step(scene, sim.time_step_limits(diagnostics.max_speed));
-
-  prepare_output_folder(options.out_dir, options.overwrite);
   RunSummary summary;
-  // The output folder is self-contained: scene.toml (the scene as run, after --set) and a copy
-  // of the particle file that it names, so `sphst run DIR/scene.toml` repeats the run.
-  SceneDocument as_run = document;
-  if (scene.particle_file) {
-    const std::string name = "input_particles.csv";
-    const std::string bytes = read_file(*scene.particle_file);
-    write_file_atomically(options.out_dir / name, bytes);
-    as_run.apply_override("particles.file='" + name + "'");
-    summary.particle_file_hash = content_hash(bytes);
+  const SceneDocument as_run = scene_as_run(scene, document);
+  summary.scene_hash = as_run.content_hash();
+  // Everything that can fail on the input fails here, before the output folder is touched.
+  std::optional<CheckpointFile> checkpoint;
+  if (options.restart) checkpoint.emplace(open_restart(*options.restart, scene, summary.scene_hash, options.out_dir));
+  Simulation<Dim> sim = make_simulation<Dim>(scene, checkpoint);
+  Diagnostics diagnostics = sim.diagnostics();
+  if (!checkpoint) check_fixed_time_step(scene, sim.time_step_limits(diagnostics.max_speed));
+  const std::string particle_bytes = scene.particle_file ? read_file(*scene.particle_file) : std::string();
+
+  RunCursor cursor;
+  if (checkpoint) {
+    cursor = checkpoint->cursor();
+    summary.restarted_from = checkpoint->file().filename().string();
+    const int removed = rewind_output_folder(options.out_dir, cursor);
+    std::cerr << "sphst: restarting at step " << cursor.step << " (t = " << cursor.t << ") in " << options.out_dir.string()
+              << "; removed " << removed << " files written after it\n";
+  } else {
+    cursor.initial_kinetic_energy = diagnostics.kinetic_energy;
+    cursor.scene_hash = summary.scene_hash;
+    prepare_output_folder(options.out_dir, options.overwrite);
+    // The output folder is self-contained: scene.toml (the scene as run, after --set) and a
+    // copy of the particle file that it names, so `sphst run DIR/scene.toml` repeats the run.
+    if (scene.particle_file) write_file_atomically(options.out_dir / copied_particle_file, particle_bytes);
+    write_file_atomically(options.out_dir / "scene.toml", as_run.to_toml());
   }
-  write_file_atomically(options.out_dir / "scene.toml", as_run.to_toml());
+  if (scene.particle_file) summary.particle_file_hash = content_hash(particle_bytes);
   summary.particles = sim.particles().owned;
   summary.threads = options.threads;
   summary.scene_file = scene.file.string();
-  summary.scene_hash = as_run.content_hash();
   if (scene.initial_velocity.type == InitialVelocityConfig::Type::random)
     summary.seeds.push_back(scene.initial_velocity.seed);
 
-  DiagnosticsCsv diagnostics_csv(options.out_dir / "diagnostics.csv");
-  PvdSeries pvd(options.out_dir);
-  ProgressReporter progress(scene.t_end, summary.particles, options.terminal, options.progress_interval);
   const auto start = Clock::now();
-
-  Index step = 0;
-  Real t = 0;
-  auto write_particles = [&] {
-    sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles())); });
+  Index step = cursor.step;
+  Real t = cursor.t;
+  const auto wall_seconds = [&] { return cursor.wall_seconds + std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto finish_summary = [&] {
+    summary.steps = step;
+    summary.t_end = t;
+    summary.wall_seconds = wall_seconds();
+    summary.particle_steps_per_second =
+        summary.wall_seconds > 0 ? static_cast<double>(step) * static_cast<double>(summary.particles) / summary.wall_seconds : 0;
+    summary.stage_seconds = sim.timers().seconds();
   };
-  auto next_time_step = [&] {
-    return scene.dt ? *scene.dt : smallest_limit(sim.time_step_limits(diagnostics.max_speed)).dt;
-  };
-  const Real initial_ke = diagnostics.kinetic_energy;
-  const Real c_max = sim.model().max_sound_speed();
-  Real dt = next_time_step();
-  diagnostics_csv.append(step, t, dt, diagnostics);
-  write_particles();
+  try {
+    sim.timers().add(cursor.stage_seconds);
+    DiagnosticsCsv diagnostics_csv = checkpoint ? DiagnosticsCsv(options.out_dir / "diagnostics.csv", cursor.diagnostics_bytes)
+                                                : DiagnosticsCsv(options.out_dir / "diagnostics.csv");
+    PvdSeries pvd = checkpoint ? PvdSeries(options.out_dir, cursor.particle_files) : PvdSeries(options.out_dir);
+    ProgressReporter progress(step, t, scene.t_end, summary.particles, options.terminal, options.progress_interval);
 
-  const Real t_stop = scene.t_end * (1 - 1e-12);  // t accumulates round-off
-  while (t < t_stop) {
-    dt = std::min(next_time_step(), scene.t_end - t);
-    sim.step(dt);
-    t += dt;
-    ++step;
-    sim.timers().time("diagnostics", [&] { diagnostics = sim.diagnostics(); });
-    if (const auto bad = blow_up_reason(diagnostics, initial_ke, scene.time.blowup_ke_factor, c_max)) {
-      summary.blow_up = BlowUp{step, t, bad->first, bad->second};
-      break;
-    }
-    const bool last = !(t < t_stop);
-    if (step % scene.diagnostics_every == 0 || last) diagnostics_csv.append(step, t, dt, diagnostics);
-    if (step % scene.output_every == 0 || last) {
+    auto write_particles = [&] {
+      sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles())); });
+    };
+    auto write_checkpoint_now = [&] {
+      diagnostics_csv.flush();
+      const RunCursor now{step, t, cursor.initial_kinetic_energy, wall_seconds(), sim.timers().seconds(),
+                          cursor.scene_hash, diagnostics_csv.bytes(), pvd.entries()};
+      const std::filesystem::path name = checkpoint_file_name(step);
+      sim.timers().time("checkpoint", [&] { write_checkpoint(options.out_dir / name, now, sim.particles(), sim.rates()); });
+      summary.last_checkpoint = name.string();
+    };
+    auto next_time_step = [&] {
+      return scene.dt ? *scene.dt : smallest_limit(sim.time_step_limits(diagnostics.max_speed)).dt;
+    };
+    const Real c_max = sim.model().max_sound_speed();
+    Real dt = next_time_step();
+    if (!checkpoint) {
+      diagnostics_csv.append(step, t, dt, diagnostics);
       write_particles();
       diagnostics_csv.flush();
     }
-    progress.update(step, t);
-  }
-  diagnostics_csv.flush();
-  progress.finish(step, t);
 
-  summary.steps = step;
-  summary.t_end = t;
-  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  summary.particle_steps_per_second =
-      summary.wall_seconds > 0 ? static_cast<double>(step) * static_cast<double>(summary.particles) / summary.wall_seconds : 0;
-  summary.stage_seconds = sim.timers().seconds();
+    const StopOnSignal stop;
+    const Real t_stop = scene.t_end * (1 - 1e-12);  // t accumulates round-off
+    while (t < t_stop) {
+      dt = std::min(next_time_step(), scene.t_end - t);
+      sim.step(dt);
+      t += dt;
+      ++step;
+      sim.timers().time("diagnostics", [&] { diagnostics = sim.diagnostics(); });
+      if (const auto bad = blow_up_reason(diagnostics, cursor.initial_kinetic_energy, scene.time.blowup_ke_factor, c_max)) {
+        summary.blow_up = BlowUp{step, t, bad->first, bad->second};
+        break;
+      }
+      const int signal = stop.signal();
+      const bool final = !(t < t_stop) || signal != 0;  // the last step, or the one a signal ends
+      if (step % scene.diagnostics_every == 0 || final) diagnostics_csv.append(step, t, dt, diagnostics);
+      if (step % scene.output_every == 0 || final) {
+        write_particles();
+        diagnostics_csv.flush();
+      }
+      const bool checkpoint_step = scene.checkpoint_every > 0 && (step % scene.checkpoint_every == 0 || final);
+      if (checkpoint_step || signal != 0) write_checkpoint_now();
+      if (signal != 0) {
+        summary.interrupted_by = signal_name(signal);
+        break;
+      }
+      progress.update(step, t);
+    }
+    diagnostics_csv.flush();
+    progress.finish(step, t);
+  } catch (const std::exception& error) {
+    // An output write failed: the files already written stay whole; summary.json says why.
+    summary.error = error.what();
+    finish_summary();
+    try {
+      write_run_summary(options.out_dir, summary);
+    } catch (const std::exception&) {
+      // the folder takes no more writes: the message on stderr is the record
+    }
+    throw;
+  }
+  finish_summary();
   write_run_summary(options.out_dir, summary);
   return summary;
 }

@@ -27,22 +27,21 @@ class Simulation {
   // surface_tension: a model in place of the scene's (see FluidModel).
   Simulation(const SceneConfig& scene, Particles<Dim> particles,
              const SurfaceTensionModelEntry<Dim>* surface_tension = nullptr)
-      : integrator_(scene.time.integrator),
-        domain_(make_domain<Dim>(scene)),
-        model_(scene, surface_tension),
-        grid_(domain_, model_.support()),
-        particles_(std::move(particles)) {
+      : Simulation(scene, surface_tension) {
+    particles_ = std::move(particles);
     for (auto& x : particles_.position) x = domain_.wrap(x);
-    model_.allocate(particles_, rates_);
-    const auto n = static_cast<std::size_t>(particles_.size());
-    const bool continuity = model_.physics().density == DensityForm::continuity;
-    if (integrator_ == IntegratorType::pec) {
-      particles_.position0.resize(n);
-      particles_.velocity0.resize(n);
-    }
-    if (continuity) particles_.density0.resize(n);
-    if (!particles_.internal_energy.empty() && integrator_ == IntegratorType::pec) particles_.internal_energy0.resize(n);
+    allocate_state();
     evaluate();
+  }
+
+  // Continues a run from a saved state (a checkpoint): sizes the arrays of n particles as the
+  // scene's models use them, lets `restore(particles, rates)` fill them, and evaluates nothing:
+  // the saved rates are those the next step starts from.
+  template <class Restore>
+  Simulation(const SceneConfig& scene, Index n, Restore&& restore) : Simulation(scene, nullptr) {
+    particles_.resize(n);
+    allocate_state();
+    restore(particles_, rates_);
   }
 
   const Particles<Dim>& particles() const { return particles_; }
@@ -79,6 +78,24 @@ class Simulation {
     timers_.time("grid_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
     timers_.time("neighbour_list", [&] { neighbours_.build(grid_, particles_.position, particles_.owned); });
     model_.evaluate(particles_, neighbours_, rates_, timers_);
+  }
+
+  Simulation(const SceneConfig& scene, const SurfaceTensionModelEntry<Dim>* surface_tension)
+      : integrator_(scene.time.integrator),
+        domain_(make_domain<Dim>(scene)),
+        model_(scene, surface_tension),
+        grid_(domain_, model_.support()) {}
+
+  // The rate arrays and the optional particle arrays the models and the integrator use.
+  void allocate_state() {
+    model_.allocate(particles_, rates_);
+    const auto n = static_cast<std::size_t>(particles_.size());
+    if (integrator_ == IntegratorType::pec) {
+      particles_.position0.resize(n);
+      particles_.velocity0.resize(n);
+    }
+    if (model_.physics().density == DensityForm::continuity) particles_.density0.resize(n);
+    if (!particles_.internal_energy.empty() && integrator_ == IntegratorType::pec) particles_.internal_energy0.resize(n);
   }
 
   // Kick-drift-kick velocity Verlet (symplectic for conservative forces), one evaluation per

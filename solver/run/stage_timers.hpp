@@ -15,6 +15,10 @@ class StageTimers {
     fn();
     seconds_[stage] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  // Adds the stage times of an earlier part of the same run (a restart continues them).
+  void add(const std::map<std::string, double>& earlier) {
+    for (const auto& [stage, seconds] : earlier) seconds_[stage] += seconds;
+  }
   const std::map<std::string, double>& seconds() const { return seconds_; }
 
  private:

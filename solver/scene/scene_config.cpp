@@ -131,6 +131,7 @@ void read_output(SceneDocument& doc, SceneConfig& config) {
   constexpr int max = std::numeric_limits<int>::max();
   config.output_every = integer_in(doc, "output.every", 1, max);
   config.diagnostics_every = integer_in(doc, "output.diagnostics_every", 1, max, 1);
+  config.checkpoint_every = integer_in(doc, "output.checkpoint_every", 0, max, 0);
 }
 
 }  // namespace

@@ -79,6 +79,7 @@ struct SceneConfig {
   // [output]
   int output_every = 0;       // steps between particle files (> 0)
   int diagnostics_every = 1;  // steps between diagnostics rows (> 0)
+  int checkpoint_every = 0;   // steps between checkpoints (0: none)
 
   Real h() const { return hdx * dx; }
 };
