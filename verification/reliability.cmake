@@ -34,7 +34,11 @@ sphst_reliability(rod_stress determinism ${ROD_SCENE} --set time.t_end=0.03 --se
 sphst_reliability(sphere_3d determinism ${SPHERE_SCENE} --set output.every=5)
 
 sphst_reliability(rod failing-output ${ROD_SCENE} --set time.t_end=0.4 --set output.every=100000)
-sphst_reliability(rod refused ${ROD_SCENE} --set time.t_end=0.01 --set output.every=10)
+set(OTHER_PRECISION "")
+if(TARGET sphst_f32)
+  set(OTHER_PRECISION --other-precision $<TARGET_FILE:sphst_f32>)
+endif()
+sphst_reliability(rod refused ${ROD_SCENE} --set time.t_end=0.01 --set output.every=10 ${OTHER_PRECISION})
 
 # Soak (label "study", not in CI): the equilibrium rod to t = 10 with each model, checkpointed;
 # writes reliability/soak_rod_MODEL/soak.json (steps, run time, drifts, restart identity).

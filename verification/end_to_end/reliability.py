@@ -234,6 +234,14 @@ def command_refused(args):
                     lambda: run(args, elsewhere, "--restart", str(run_dir / "checkpoint_000005.ckpt"), "--set",
                                 "output.checkpoint_every=5", expect=2),
                     "own folder")
+    if args.other_precision:
+        def other_program():
+            command = [args.other_precision, "run", str(run_dir / "scene.toml"), "--restart",
+                       str(run_dir / "checkpoint_000005.ckpt")]
+            done = subprocess.run(command, capture_output=True, text=True)
+            check(done.returncode == 2, f"{' '.join(command)}: exit code {done.returncode}, expected 2")
+            return done
+        unchanged_after("a restart by the program of the other precision", other_program, "'real'")
     corrupt, truncated = base / "corrupt.ckpt", base / "truncated.ckpt"
     data = bytearray((run_dir / "checkpoint_000005.ckpt").read_bytes())
     data[-3] ^= 0x40
@@ -297,6 +305,7 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--set", action="append", default=[])
     parser.add_argument("--checkpoint-every", type=int, default=10)
+    parser.add_argument("--other-precision", help="refused: the program of the other precision (sphst_f32)")
     parser.add_argument("--signal", choices=["INT", "TERM"], default="INT")
     parser.add_argument("--after-rows", type=int, default=20, help="interrupt once diagnostics.csv has this many rows")
     parser.add_argument("--momentum", choices=["conserved", "reported"], default="conserved",
