@@ -333,6 +333,26 @@ TEST_F(SceneTest, SyntaxErrorGivesLine) {
   expect_error("dim = 2\n\n[domain\nmin = [0, 0]\n", "", "TOML syntax error at line 3", false);
 }
 
+TEST_F(SceneTest, ParseFromMemoryEqualsLoad) {
+  const std::filesystem::path file = write(flat_interface);
+  SceneDocument loaded = SceneDocument::load(file);
+  SceneDocument parsed = SceneDocument::parse(flat_interface, file);
+  EXPECT_EQ(parsed.file(), file);
+  EXPECT_EQ(parsed.to_toml(), loaded.to_toml());
+  EXPECT_EQ(read_scene_config(parsed).regions.size(), read_scene_config(loaded).regions.size());
+}
+
+TEST_F(SceneTest, ParseErrorNamesTheGivenName) {
+  try {
+    SceneDocument::parse("dim = 2\n[domain\n", "in_memory/scene.toml");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.file(), "in_memory/scene.toml");
+    EXPECT_EQ(error.key(), "");
+    EXPECT_NE(error.reason().find("TOML syntax error at line 2"), std::string::npos) << error.what();
+  }
+}
+
 TEST_F(SceneTest, MissingSceneFile) {
   try {
     SceneDocument::load(folder_ / "nowhere.toml");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <unistd.h>
 
 #include "flow_test_support.hpp"
@@ -265,6 +266,28 @@ TEST_F(ParticleCsvTest, EachErrorNamesFileLineAndColumn) {
   expect_error("x,y,phase,volume\n0,0,0,0\n", 2, "column 'volume' must be > 0");
   expect_error("", 2, "no header line");
   expect_error("x,y,phase\n", 2, "no particles");
+}
+
+TEST_F(ParticleCsvTest, StreamEqualsFile) {
+  const std::string text = "x,y,phase,u,v\n0.5,0.25,1,1,2\n0,1,0,-1,0\n";
+  std::istringstream in(text);
+  const ParticleSeed from_stream = read_particle_csv(in, "memory.csv", 2, 2);
+  const ParticleSeed from_file = read_particle_csv(write(text), 2, 2);
+  EXPECT_EQ(from_stream.position, from_file.position);
+  EXPECT_EQ(from_stream.phase, from_file.phase);
+  EXPECT_EQ(from_stream.velocity, from_file.velocity);
+}
+
+TEST_F(ParticleCsvTest, StreamErrorNamesTheGivenName) {
+  std::istringstream in("x,y,phase\n0,0,7\n");
+  try {
+    read_particle_csv(in, "memory.csv", 2, 2);
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.file(), "memory.csv");
+    EXPECT_EQ(e.key(), "particles.file");
+    EXPECT_NE(e.reason().find("line 2: column 'phase'"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ParticleCsvTest, MakeParticlesTakesMassFromVolume) {

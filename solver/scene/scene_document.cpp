@@ -176,11 +176,16 @@ SceneDocument SceneDocument::load(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, error) || !in) throw SceneError(file, "", "cannot read the scene file");
   std::ostringstream text;
   text << in.rdbuf();
+  return parse(text.str(), file);
+}
+
+SceneDocument SceneDocument::parse(std::string_view text, std::filesystem::path name) {
   try {
-    return SceneDocument(file, toml::parse(text.str(), file.string()));
+    toml::table root = toml::parse(text, name.string());
+    return SceneDocument(std::move(name), std::move(root));
   } catch (const toml::parse_error& parse_error) {
     const toml::source_position& at = parse_error.source().begin;
-    throw SceneError(file, "",
+    throw SceneError(name, "",
                      "TOML syntax error at line " + std::to_string(at.line) + ", column " +
                          std::to_string(at.column) + ": " + std::string(parse_error.description()));
   }

@@ -36,6 +36,10 @@ class SceneDocument {
  public:
   // Reads and parses a scene file; throws SceneError if it cannot be read or is not valid TOML.
   static SceneDocument load(const std::filesystem::path& file);
+  // Parses scene text held in memory as if read from the file `name` (errors name it, and
+  // relative paths such as [particles] file resolve against its folder); throws SceneError if
+  // the text is not valid TOML.
+  static SceneDocument parse(std::string_view text, std::filesystem::path name);
 
   // Applies one "--set key=value": value is in TOML syntax (0.1, "quintic", [0, 1], true).
   // Missing intermediate tables are created and the leaf may be new, so a misspelt key is

@@ -49,8 +49,12 @@ Real parse_number(const std::string& text, const std::string& column, std::size_
 
 ParticleSeed read_particle_csv(const std::filesystem::path& file, int dim, int num_phases) {
   std::ifstream in(file);
-  const CsvErrors errors(file);
   if (!in) throw SceneError(file, "particles.file", "cannot open the particle file");
+  return read_particle_csv(in, file, dim, num_phases);
+}
+
+ParticleSeed read_particle_csv(std::istream& in, const std::filesystem::path& file, int dim, int num_phases) {
+  const CsvErrors errors(file);
 
   // Column roles: 0..2 position, 3..5 velocity, 6 phase, 7 volume.
   constexpr int phase_role = 6, volume_role = 7;
