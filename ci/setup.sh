@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs what sphst needs on a fresh Debian 12 machine (as root), only if missing.
+# Installs what sphst needs on a fresh Debian 12 machine (as root), only if missing. clang,
+# libclang-rt-14-dev (libFuzzer and the sanitizer runtimes) and llvm (llvm-symbolizer, for
+# readable sanitizer stack traces) serve ci/sanitize.sh.
 set -euo pipefail
-packages=(cmake g++ make git pkg-config libgtest-dev libbenchmark-dev libomp-dev
+packages=(cmake g++ make git pkg-config libgtest-dev libbenchmark-dev libomp-dev clang libclang-rt-14-dev llvm
           libeigen3-dev libvtk9-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
           python3-numpy python3-matplotlib python3-scipy python3-mpmath python3-markdown)
 missing=()

@@ -4,6 +4,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The sanitizer job (ci/sanitize.sh: ctest -L sanitize) runs a small fast subset: these unit-test
+# executables, one short run of the program (end_to_end.cmake) and the fuzz tests (fuzz/); it
+# builds only the target sphst_sanitize_subset, which depends on exactly what they need.
+set(SPHST_SANITIZE_UNIT_TESTS test_kernels test_neighbours test_scene test_setup test_surface_tension test_blow_up)
+add_custom_target(sphst_sanitize_subset)
+
 file(GLOB SPHST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${SPHST_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -13,6 +19,14 @@ foreach(source ${SPHST_TEST_SOURCES})
   # One OpenMP thread per test process: ctest runs tests in parallel, and oversubscribed
   # OpenMP barriers make a loaded machine crawl (tests that need threads set them themselves).
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
+  if(name IN_LIST SPHST_SANITIZE_UNIT_TESTS)
+    # gtest_discover_tests cannot pass a list of labels: a file ctest includes after the
+    # discovered tests (the list ${name}_TESTS) gives them both.
+    set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_sanitize_label.cmake)
+    file(WRITE ${label_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"unit;sanitize\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
+    add_dependencies(sphst_sanitize_subset ${name})
+  endif()
 endforeach()
 
 # The provenance.json every study program writes beside its tables (reports/SCHEMA.md).

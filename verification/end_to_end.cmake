@@ -14,8 +14,11 @@ function(sphst_run_e2e name scene check_args)
   add_test(NAME e2e.${name}.output COMMAND check_run_output ${E2E_DIR}/${name} ${check_args})
   set_tests_properties(e2e.${name}.output PROPERTIES LABELS e2e FIXTURES_REQUIRED ${name})
 endfunction()
-# The default scene, shortened.
+# The default scene, shortened; and shortened further for the sanitizer job (ci/sanitize.sh).
 sphst_run_e2e(flat_interface ${FLAT_SCENE} "" --set time.t_end=0.02 --set output.every=40)
+sphst_run_e2e(flat_interface_short ${FLAT_SCENE} "" --set time.t_end=0.005 --set output.every=10)
+set_tests_properties(e2e.flat_interface_short.run e2e.flat_interface_short.output PROPERTIES LABELS "e2e;sanitize")
+add_dependencies(sphst_sanitize_subset sphst check_run_output)
 # The same with the single-precision program (SPHST_FLOAT): the same contract, its invariants to
 # float round-off (check_run_output reads the run's real from summary.json).
 if(TARGET sphst_f32)
