@@ -57,6 +57,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_end_to_end.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/surface_tension_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/morris_cases.cmake)
 add_subdirectory(stability)
+add_subdirectory(fuzz)
 
 # The analytic reference solutions (reference/*.py) against their own checks.
 foreach(module analytic viscous_rod)
