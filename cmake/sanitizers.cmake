@@ -1,6 +1,7 @@
 # The sanitizer and fuzzing options (ci/sanitize.sh, CMakePresets.json preset "sanitize").
 # SPHST_SANITIZE: every target compiled and linked with AddressSanitizer (with LeakSanitizer) and
-# UndefinedBehaviorSanitizer, which stops at the first report. SPHST_FUZZ: the libFuzzer targets
+# UndefinedBehaviorSanitizer, which stops at the first report (known bugs outside sphst:
+# ci/sanitizer_ignorelist.txt). SPHST_FUZZ: the libFuzzer targets
 # of verification/fuzz/ (Clang only). Either one compiles toml++ from its headers instead of
 # linking Debian's shared library, so the sanitizers (and libFuzzer's coverage) see the parser.
 option(SPHST_SANITIZE "Build every target with -fsanitize=address,undefined" OFF)
@@ -12,7 +13,7 @@ if(SPHST_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 if(SPHST_SANITIZE)
   set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_compile_options(${sanitize_flags})
+  add_compile_options(${sanitize_flags} -fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/ci/sanitizer_ignorelist.txt)
   add_link_options(${sanitize_flags})
 endif()
 if(SPHST_SANITIZE OR SPHST_FUZZ)

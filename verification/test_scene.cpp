@@ -353,6 +353,15 @@ TEST_F(SceneTest, ParseErrorNamesTheGivenName) {
   }
 }
 
+// toml++ 3.3.0 reaches __builtin_unreachable when it asks whether some non-ASCII code points are
+// whitespace (ci/sanitizer_ignorelist.txt); the reader must still give the TOML answer.
+TEST_F(SceneTest, NonAsciiCodePointsGiveTheTomlAnswer) {
+  EXPECT_THROW(SceneDocument::parse("\xd0\xa0", "s.toml"), SceneError);  // U+0420, found by fuzz_scene_reader
+  EXPECT_THROW(SceneDocument::parse("dx = 1.\xc2\xa7\n", "s.toml"), SceneError);
+  SceneDocument doc = SceneDocument::parse("s = \"\"\"\\\n\xc2\xa7\"\"\"\n", "s.toml");  // toml++ issue 190
+  EXPECT_EQ(doc.get<std::string>("s"), "\xc2\xa7");
+}
+
 TEST_F(SceneTest, MissingSceneFile) {
   try {
     SceneDocument::load(folder_ / "nowhere.toml");
