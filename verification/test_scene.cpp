@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -446,6 +447,16 @@ TEST_F(SceneTest, SceneAsRunRoundTrips) {
   EXPECT_EQ(again.to_toml(), text);
   EXPECT_EQ(again.content_hash(), doc.content_hash());
   EXPECT_EQ(read_scene_config(again).phases[1].mu, 0.1);
+}
+
+// toml++ 3.3.0 casts log10 of such values out of range when it lays out an array
+// (ci/sanitizer_ignorelist.txt); the scene as run must still hold them exactly.
+TEST_F(SceneTest, SceneAsRunWithSmallAndNonFiniteArrayValuesRoundTrips) {
+  const std::string text = "a = [0.1, 0.0, -0.05, 1e-300]\nb = [inf, -inf]\nc = [[0.01], [-0.001]]\n";
+  EXPECT_EQ(toml::parse(SceneDocument::parse(text, "s.toml").to_toml()), toml::parse(text));
+  const toml::table nan = toml::parse(SceneDocument::parse("d = [nan, 0.01]\n", "s.toml").to_toml());
+  EXPECT_TRUE(std::isnan(nan["d"][0].value_or(0.0)));
+  EXPECT_EQ(nan["d"][1].value_or(0.0), 0.01);
 }
 
 TEST_F(SceneTest, HashIdentifiesContent) {
