@@ -1,9 +1,9 @@
 # The sanitizer and fuzzing options (ci/sanitize.sh, CMakePresets.json preset "sanitize").
 # SPHST_SANITIZE: every target compiled and linked with AddressSanitizer (with LeakSanitizer) and
-# UndefinedBehaviorSanitizer, which stops at the first report (known bugs outside sphst:
-# ci/sanitizer_ignorelist.txt). SPHST_FUZZ: the libFuzzer targets
-# of verification/fuzz/ (Clang only). Either one compiles toml++ from its headers instead of
-# linking Debian's shared library, so the sanitizers (and libFuzzer's coverage) see the parser.
+# UndefinedBehaviorSanitizer, which stops at the first report (known bugs outside sphst are
+# listed in ci/sanitizer_ignorelist.txt). SPHST_FUZZ: the libFuzzer targets of verification/fuzz/
+# (Clang only). Either one compiles toml++ from its headers instead of linking Debian's shared
+# library, so the sanitizers (and libFuzzer's coverage) see the parser.
 option(SPHST_SANITIZE "Build every target with -fsanitize=address,undefined" OFF)
 option(SPHST_FUZZ "Build the libFuzzer targets and their fuzz tests (needs Clang)" OFF)
 
