@@ -85,8 +85,9 @@ TEST(InterfaceFlat, UnitNormalsAreExactAndCurvatureIsZeroToRoundOff) {
                                                      {2.0, 2.0}, {1.0, 1.5}, {1.5, 1.0}};
   Index interior_checked = 0;
   for (KernelType kernel : all_kernel_types)
-    for (const auto& [hn, hc] : stage_hdx)
+    for (const auto& hdx_pair : stage_hdx)
       for (NormalForm form : {NormalForm::raw, NormalForm::difference}) {
+        const Real hn = hdx_pair.first, hc = hdx_pair.second;  // not a structured binding: lambdas capture them
         const std::string key = tag(kernel, hn, hc) + (form == NormalForm::raw ? ".raw" : ".difference");
         SCOPED_TRACE(key);
         Particles<2> p = study::arrange_particles(*shape, dx, {study::Arrangement::lattice});
@@ -241,7 +242,12 @@ LinearFieldGradient<Dim, K> linear_field_gradient(Particles<Dim>& p, const K& ke
 template <int Dim, class K>
 void check_uncorrected_gradient_is_moment_matrix(const K& kernel, Real dx, const std::string& key) {
   Particles<Dim> p = open_lattice<Dim>(dx, 0, 0);
-  auto [grid, f, volume, field, gradient] = linear_field_gradient<Dim>(p, kernel, false);
+  // Named references, not structured bindings: clang 14 cannot capture bindings in a lambda.
+  const auto fit = linear_field_gradient<Dim>(p, kernel, false);
+  const auto& grid = fit.grid;
+  const auto& f = fit.f;
+  const auto& volume = fit.volume;
+  const auto& gradient = fit.gradient;
   Index interior = 0;
   Real m_minus_1 = 0;
   for (Index a = 0; a < p.owned; ++a) {
@@ -276,7 +282,13 @@ void check_uncorrected_gradient_is_moment_matrix(const K& kernel, Real dx, const
 template <int Dim, class K>
 void check_bonet_lok_gradient_is_exact(const K& kernel, Real dx, Real jitter, const std::string& key) {
   Particles<Dim> p = open_lattice<Dim>(dx, jitter, 99);
-  auto [grid, f, volume, field, gradient] = linear_field_gradient<Dim>(p, kernel, true);
+  // Named references, not structured bindings: clang 14 cannot capture bindings in a lambda.
+  const auto fit = linear_field_gradient<Dim>(p, kernel, true);
+  const auto& grid = fit.grid;
+  const auto& f = fit.f;
+  const auto& volume = fit.volume;
+  const auto& field = fit.field;
+  const auto& gradient = fit.gradient;
   const Real u = unit_roundoff, exact_positions = jitter == 0 ? 0 : u;
   Real worst = 0, worst_ratio = 0;
   for (Index a = 0; a < p.owned; ++a) {

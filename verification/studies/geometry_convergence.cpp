@@ -226,10 +226,13 @@ std::string orders_csv(const std::vector<Row>& rows) {
   for (const auto& [key, group] : groups) {
     const auto& [shape, arrangement, kernel, normal, curvature, series, hdx_n, hdx_c, eps, subset] = key;
     for (const auto& [metric, member] : metrics) {
+      // The row's leading fields, formatted here: clang 14 cannot capture structured bindings.
+      char fields[768];
+      std::snprintf(fields, sizeof fields, "%s,%s,%s,%s,%s,%s,%g,%g,%g,%s,%s", shape.c_str(), arrangement.c_str(),
+                    kernel.c_str(), normal.c_str(), curvature.c_str(), series.c_str(), hdx_n, hdx_c, eps,
+                    subset.c_str(), metric);
       auto emit = [&](Real dx_coarse, Real dx_fine, Real order) {
-        std::snprintf(line, sizeof line, "%s,%s,%s,%s,%s,%s,%g,%g,%g,%s,%s,%.17g,%.17g,%.6g\n", shape.c_str(),
-                      arrangement.c_str(), kernel.c_str(), normal.c_str(), curvature.c_str(), series.c_str(), hdx_n,
-                      hdx_c, eps, subset.c_str(), metric, dx_coarse, dx_fine, order);
+        std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.6g\n", fields, dx_coarse, dx_fine, order);
         text += line;
       };
       Real sx = 0, sy = 0, sxx = 0, sxy = 0;
