@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -333,6 +334,35 @@ TEST_F(SceneTest, SyntaxErrorGivesLine) {
   expect_error("dim = 2\n\n[domain\nmin = [0, 0]\n", "", "TOML syntax error at line 3", false);
 }
 
+TEST_F(SceneTest, ParseFromMemoryEqualsLoad) {
+  const std::filesystem::path file = write(flat_interface);
+  SceneDocument loaded = SceneDocument::load(file);
+  SceneDocument parsed = SceneDocument::parse(flat_interface, file);
+  EXPECT_EQ(parsed.file(), file);
+  EXPECT_EQ(parsed.to_toml(), loaded.to_toml());
+  EXPECT_EQ(read_scene_config(parsed).regions.size(), read_scene_config(loaded).regions.size());
+}
+
+TEST_F(SceneTest, ParseErrorNamesTheGivenName) {
+  try {
+    SceneDocument::parse("dim = 2\n[domain\n", "in_memory/scene.toml");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& error) {
+    EXPECT_EQ(error.file(), "in_memory/scene.toml");
+    EXPECT_EQ(error.key(), "");
+    EXPECT_NE(error.reason().find("TOML syntax error at line 2"), std::string::npos) << error.what();
+  }
+}
+
+// toml++ 3.3.0 reaches __builtin_unreachable when it asks whether some non-ASCII code points are
+// whitespace (ci/sanitizer_ignorelist.txt); the reader must still give the TOML answer.
+TEST_F(SceneTest, NonAsciiCodePointsGiveTheTomlAnswer) {
+  EXPECT_THROW(SceneDocument::parse("\xd0\xa0", "s.toml"), SceneError);  // U+0420, found by fuzz_scene_reader
+  EXPECT_THROW(SceneDocument::parse("dx = 1.\xc2\xa7\n", "s.toml"), SceneError);
+  SceneDocument doc = SceneDocument::parse("s = \"\"\"\\\n\xc2\xa7\"\"\"\n", "s.toml");  // toml++ issue 190
+  EXPECT_EQ(doc.get<std::string>("s"), "\xc2\xa7");
+}
+
 TEST_F(SceneTest, MissingSceneFile) {
   try {
     SceneDocument::load(folder_ / "nowhere.toml");
@@ -417,6 +447,16 @@ TEST_F(SceneTest, SceneAsRunRoundTrips) {
   EXPECT_EQ(again.to_toml(), text);
   EXPECT_EQ(again.content_hash(), doc.content_hash());
   EXPECT_EQ(read_scene_config(again).phases[1].mu, 0.1);
+}
+
+// toml++ 3.3.0 casts log10 of such values out of range when it lays out an array
+// (ci/sanitizer_ignorelist.txt); the scene as run must still hold them exactly.
+TEST_F(SceneTest, SceneAsRunWithSmallAndNonFiniteArrayValuesRoundTrips) {
+  const std::string text = "a = [0.1, 0.0, -0.05, 1e-300]\nb = [inf, -inf]\nc = [[0.01], [-0.001]]\n";
+  EXPECT_EQ(toml::parse(SceneDocument::parse(text, "s.toml").to_toml()), toml::parse(text));
+  const toml::table nan = toml::parse(SceneDocument::parse("d = [nan, 0.01]\n", "s.toml").to_toml());
+  EXPECT_TRUE(std::isnan(nan["d"][0].value_or(0.0)));
+  EXPECT_EQ(nan["d"][1].value_or(0.0), 0.01);
 }
 
 TEST_F(SceneTest, HashIdentifiesContent) {
