@@ -22,6 +22,8 @@ foreach(model csf singularity_free)
   sphst_reliability(sphere_3d_${model} restart ${SPHERE_SCENE} --set output.every=5
                     --set "physics.surface_tension={model=\"${model}\", sigma=1.0}")
 endforeach()
+# The sanitizer job (ci/sanitize.sh) runs one restart and the refusals as well.
+set_tests_properties(e2e.restart.rod_csf PROPERTIES LABELS "e2e;sanitize")
 sphst_reliability(rod_pec_continuity restart ${ROD_SCENE} --set time.t_end=0.03 --set output.every=20
                   --set time.integrator=\"pec\" --set physics.density=\"continuity\")
 
@@ -39,6 +41,7 @@ if(TARGET sphst_f32)
   set(OTHER_PRECISION --other-precision $<TARGET_FILE:sphst_f32>)
 endif()
 sphst_reliability(rod refused ${ROD_SCENE} --set time.t_end=0.01 --set output.every=10 ${OTHER_PRECISION})
+set_tests_properties(e2e.refused.rod PROPERTIES LABELS "e2e;sanitize")
 
 # Soak (label "study", not in CI): the equilibrium rod to t = 10 with each model, checkpointed;
 # writes reliability/soak_rod_MODEL/soak.json (steps, run time, drifts, restart identity).
