@@ -5,12 +5,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/named_arrays.hpp"
 #include "core/types.hpp"
 
 namespace sphst {
 
 template <int Dim>
-struct InterfaceFields {
+struct InterfaceFields : NamedArrays<InterfaceFields<Dim>> {
   std::vector<Real> volume;              // V_a = m_a / rho_a, used by every stage
   std::vector<Real> color_smoothed;      // c~_a (R 4.9)
   std::vector<Vec<Dim>> normal;          // n_a (R 4.8 or R 4.10): points into colour 1
@@ -30,13 +31,7 @@ struct InterfaceFields {
     kappa.resize(size);
   }
 
-  // fn(name, array) for every array (a checkpoint stores them with the rates).
-  template <class Fn>
-  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
-  template <class Fn>
-  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
-
- private:
+  // Every array (a checkpoint stores them with the rates): see NamedArrays.
   template <class Self, class Fn>
   static void visit_arrays(Self& f, Fn& fn) {
     fn("volume", f.volume); fn("color_smoothed", f.color_smoothed); fn("normal", f.normal);

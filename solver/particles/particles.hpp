@@ -7,13 +7,14 @@
 #include <tuple>
 #include <vector>
 
+#include "core/named_arrays.hpp"
 #include "core/parallel.hpp"
 #include "core/types.hpp"
 
 namespace sphst {
 
 template <int Dim>
-struct Particles {
+struct Particles : NamedArrays<Particles<Dim>> {
   std::vector<Vec<Dim>> position;
   std::vector<Vec<Dim>> velocity;
   std::vector<Real> mass;
@@ -35,12 +36,6 @@ struct Particles {
 
   Index size() const { return static_cast<Index>(id.size()); }
 
-  // fn(name, array) for every per-particle array, optional ones included (empty when unused).
-  template <class Fn>
-  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
-  template <class Fn>
-  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
-
   // Sizes the arrays every scene has; the optional ones stay empty until a model asks.
   void resize(Index n) {
     const auto size = static_cast<std::size_t>(n);
@@ -49,7 +44,7 @@ struct Particles {
     owned = n;
   }
 
- private:
+  // Every per-particle array, optional ones included (empty when unused): see NamedArrays.
   template <class Self, class Fn>
   static void visit_arrays(Self& p, Fn& fn) {
     fn("position", p.position); fn("velocity", p.velocity); fn("mass", p.mass); fn("density", p.density);

@@ -21,7 +21,7 @@ namespace sphst {
 
 // Time derivatives from one evaluation. Optional arrays are empty unless their term is on.
 template <int Dim>
-struct Rates {
+struct Rates : NamedArrays<Rates<Dim>> {
   std::vector<Vec<Dim>> acceleration;
   std::vector<Real> density_rate;       // continuity density only
   std::vector<Vec<Dim>> xsph_velocity;  // XSPH only: added to v when moving particles
@@ -31,13 +31,7 @@ struct Rates {
   InterfaceFields<Dim> interface;       // colour, normals, curvature: surface tension only
   Real max_acceleration = 0;            // max |a| over owned particles, for the force limit
 
-  // fn(name, array) for every per-particle array, the interface geometry's included.
-  template <class Fn>
-  void for_each_array(Fn&& fn) { visit_arrays(*this, fn); }
-  template <class Fn>
-  void for_each_array(Fn&& fn) const { visit_arrays(*this, fn); }
-
- private:
+  // Every per-particle array, the interface geometry's included: see NamedArrays.
   template <class Self, class Fn>
   static void visit_arrays(Self& r, Fn& fn) {
     fn("acceleration", r.acceleration); fn("density_rate", r.density_rate); fn("xsph_velocity", r.xsph_velocity);
