@@ -1,6 +1,6 @@
 #pragma once
 // Particle storage: structure of arrays, physically reordered by cell for locality.
-// Every per-particle array is listed once in for_each_array, so a reorder can never
+// Every per-particle array is listed once in visit_arrays (see NamedArrays), so a reorder can never
 // forget one (the original id is kept in `id` for output).
 #include <cstdint>
 #include <span>
