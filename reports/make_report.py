@@ -57,9 +57,12 @@ class Study:
 
 
 MORRIS_CASES = ("oscillating_rod", "equilibrium_rod", "square_droplet")
+SPHERE_CASES = ("oscillating_sphere", "static_sphere")  # morris_study's 3D cases (reports/sphere_report.py)
 STATIC_SCENE = ("scenes/static_flat_interface.toml",)  # the static-interface cases start from it
 STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
                  inputs=(f"scenes/morris/{c}.toml",), section="morris") for c in MORRIS_CASES] + [
+] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
+          inputs=(f"scenes/sphere_3d/{c}.toml",), section="sphere") for c in SPHERE_CASES] + [
     Study("static_interface", "static_interface", "static_interface_study", ["{dir}"], ["{dir}", "--quick"],
           inputs=STATIC_SCENE, section="static_interface"),
     Study("static_interface_mu", "static_interface", "static_interface_study", ["{dir}", "--base-h", "--mu", "0.01"],
@@ -334,6 +337,7 @@ def main():
     run_section("plot_geometry_convergence.py", [section_dirs["geometry"][0], out])
     run_section("static_interface_report.py", [out] + section_dirs["static_interface"])
     run_section("morris_report.py", [out] + section_dirs["morris"])
+    run_section("sphere_report.py", [out] + section_dirs["sphere"])
     accuracy_cost = accuracy_cost_section(out, section_dirs)
     stability = stability_section(out, section_dirs.get("stability", []))
     speed_precision = speed_precision_section(out)
@@ -350,6 +354,7 @@ def main():
           "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
     md += ["", (out / "morris.md").read_text(), ""]
+    md += [(out / "sphere.md").read_text(), ""]
     md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
            "![energy](static_interface_energy.png)", ""]
     md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]

@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from morris_runs import INVISCID_MU_LIMIT, MODELS, NOT_AVAILABLE, by_model  # noqa: E402
-from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, viscous_reference  # noqa: E402
+from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, laplace_label, viscous_reference  # noqa: E402
 
 
 def resolution_styles(runs):
@@ -18,18 +18,19 @@ def resolution_styles(runs):
     return {n: f"C{i}" for i, n in enumerate(ns)}
 
 
-def plot_rod_jump(runs, path):
+def plot_rod_jump(runs, path, title="Equilibrium rod"):
+    L = laplace_label(runs[0])
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for i, (model, model_runs) in enumerate(by_model(runs).items()):
         usable = [r for r in model_runs if math.isfinite(jump_error(r))]
         left.plot([r.n for r in usable], [r.num("pressure_jump") for r in usable], "o-", color=f"C{i}", label=model)
         right.loglog([r.num("dx") for r in usable], [abs(jump_error(r)) for r in usable], "o-", color=f"C{i}",
                      label=model)
-    left.axhline(expected_jump(runs[0]), color="k", ls="--", label=f"σ/R = {fmt(expected_jump(runs[0]))}")
+    left.axhline(expected_jump(runs[0]), color="k", ls="--", label=f"{L} = {fmt(expected_jump(runs[0]))}")
     left.set(xlabel="particles across the unit box", ylabel="Δp (mean over t ≥ t_end/2)",
-             title="Equilibrium rod: pressure jump")
+             title=f"{title}: pressure jump")
     add_reference_slopes(right, [r for r in runs if math.isfinite(jump_error(r))])
-    right.set(xlabel="dx", ylabel="abs(Δp - σ/R) / (σ/R)", title="Relative error of Δp")
+    right.set(xlabel="dx", ylabel=f"abs(Δp - {L}) / ({L})", title="Relative error of Δp")
     for ax in (left, right):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
@@ -47,7 +48,7 @@ def add_reference_slopes(ax, runs):
         ax.loglog(dx, anchor * (dx / dx[-1]) ** slope, "k" + style, lw=1, label=f"slope {slope}")
 
 
-def plot_parasitic(runs, path):
+def plot_parasitic(runs, path, title="Equilibrium rod"):
     groups = by_model(runs)
     fig, axes = plt.subplots(1, len(groups), figsize=(5 * len(groups), 4.2), sharey=True, squeeze=False)
     colours = resolution_styles(runs)
@@ -59,7 +60,7 @@ def plot_parasitic(runs, path):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("max abs(v) over the particles")
-    fig.suptitle("Equilibrium rod: parasitic currents")
+    fig.suptitle(f"{title}: parasitic currents")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -96,7 +97,7 @@ def plot_square(runs, path):
     plt.close(fig)
 
 
-def plot_oscillation(runs, path):
+def plot_oscillation(runs, path, title="Oscillating rod"):
     groups, mus = by_model(runs), sorted({r.mu for r in runs})
     fig, axes = plt.subplots(len(groups), len(mus) + 1, figsize=(5 * (len(mus) + 1), 3.3 * len(groups)),
                              sharex=True, squeeze=False)
@@ -119,7 +120,7 @@ def plot_oscillation(runs, path):
             ax.legend(fontsize=7)
     for ax in axes[-1]:
         ax.set_xlabel("t")
-    fig.suptitle(f"Oscillating rod (dotted: multiples of T0/2 = {t0 / 2:.4g}, the inviscid zero crossings of D)")
+    fig.suptitle(f"{title} (dotted: multiples of T0/2 = {t0 / 2:.4g}, the inviscid zero crossings of D)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -28,11 +28,17 @@ def percent(fraction):
 
 
 def expected_jump(run):
-    return analytic.laplace_pressure_jump(run.num("sigma"), run.num("radius"), 2)
+    """Young-Laplace: sigma/R (2D), 2 sigma/R (3D)."""
+    return analytic.laplace_pressure_jump(run.num("sigma"), run.num("radius"), run.dim)
+
+
+def laplace_label(run):
+    """How the Young-Laplace value is written: σ/R for a rod, 2σ/R for a sphere."""
+    return "σ/R" if run.dim == 2 else "2σ/R"
 
 
 def jump_error(run):
-    """(Delta p - sigma/R) / (sigma/R); NaN when no particle lay inside R - support."""
+    """(Delta p - Laplace) / Laplace; NaN when no particle lay inside R - support."""
     return (run.num("pressure_jump") - expected_jump(run)) / expected_jump(run)
 
 
@@ -41,6 +47,8 @@ def jump_text(run):
 
 
 def inviscid_period(run):
+    if run.dim == 3:
+        return 2 * math.pi / analytic.drop_oscillation_omega_3d(MODE, run.num("sigma"), RHO, RHO, run.num("radius"))
     return analytic.drop_oscillation_period_2d(MODE, run.num("sigma"), RHO, RHO, run.num("radius"))
 
 
@@ -113,14 +121,18 @@ def damped_fit(run):
 
 
 def viscous_reference(run):
-    """(period, damping) of mode 2 from reference/viscous_rod.py, or None when it is missing."""
-    if viscous_rod_mode is None:
+    """(period, damping) of mode 2 from reference/viscous_rod.py (a 2D rod), or None when it is
+    missing or the run is 3D."""
+    if viscous_rod_mode is None or run.dim != 2:
         return None
     omega, gamma = viscous_rod_mode(MODE, run.num("sigma"), RHO, run.mu / RHO, run.num("radius"))
     return 2 * math.pi / omega, gamma
 
 
 def irrotational_damping(run):
+    """The 2D estimate 2 n^2 nu / R^2 (FORMULATION.md §6.5); NaN in 3D, where none is implemented for two fluids."""
+    if run.dim != 2:
+        return math.nan
     return analytic.drop_damping_rate_2d_irrotational(MODE, run.mu / RHO, run.num("radius"))
 
 

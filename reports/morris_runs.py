@@ -16,6 +16,8 @@ from study_io import open_table, table_path
 MODELS = ("csf", "stress", "singularity_free")
 STATUSES = ("ok", "blown_up")
 CASES = ("equilibrium_rod", "square_droplet", "oscillating_rod")  # morris_study's cases and table names
+SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (FORMULATION.md §6.8; reports/sphere_report.py)
+DIM = {"static_sphere": 3, "oscillating_sphere": 3}   # 2 for the others
 MODE = 2                    # the oscillating rod's initial field excites mode 2 (FORMULATION.md §6.5)
 RHO = 1.0                   # the oscillating rod's rho_in = rho_out (FORMULATION.md §6.5; not in the CSV)
 INVISCID_MU_LIMIT = 0.005   # compare periods with the inviscid T0 only up to this mu (FORMULATION.md §6.5)
@@ -51,6 +53,10 @@ class Run:
     def key(self):
         """The summary table's key columns (reports/SCHEMA.md): one configuration, whatever its label."""
         return (self.case, self.model, self.n, self.mu)
+
+    @property
+    def dim(self):
+        return DIM.get(self.case, 2)
 
     @property
     def n(self):
@@ -100,10 +106,10 @@ def read_series(path, labels):
     return {label: {k: np.array(v) for k, v in cols.items()} for label, cols in columns.items()}
 
 
-def finished_rows(folder):
-    """(summary table path, {label: row}) of each Morris case's summary table in a folder,
+def finished_rows(folder, cases=CASES):
+    """(summary table path, {label: row}) of each of the cases' summary tables in a folder,
     finished runs only (a folder may hold other studies' tables: the scorecard's)."""
-    for case in CASES:
+    for case in cases:
         path = folder / f"{case}_summary.csv"
         if table_path(path):
             yield path, {r["label"]: r for r in complete_rows(path) if r.get("status") in STATUSES}
@@ -119,10 +125,10 @@ def summary_rows(dirs):
     return list(rows.values())
 
 
-def read_folder(folder, notes):
+def read_folder(folder, notes, cases=CASES):
     """Finished runs of one study folder with their series: Run.key -> Run."""
     runs = {}
-    for path, rows in finished_rows(folder):
+    for path, rows in finished_rows(folder, cases):
         series = read_series(path.with_name(path.name.replace("_summary.csv", "_series.csv")), rows)
         for label, row in rows.items():
             run = Run(row, series.get(label, {}), folder)
@@ -133,10 +139,10 @@ def read_folder(folder, notes):
     return runs
 
 
-def read_runs(dirs):
+def read_runs(dirs, cases=CASES):
     runs, notes = {}, []
     for d in dirs:
-        runs.update(read_folder(pathlib.Path(d), notes))
+        runs.update(read_folder(pathlib.Path(d), notes, cases))
     return runs, notes
 
 

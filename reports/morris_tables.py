@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from morris_numbers import (difference_order, difference_text, expected_jump, fmt, inviscid_period, irrotational_damping,
+                            laplace_label,
                             jump_error, jump_text, observed_order, percent, period_error, viscous_reference)
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
 
@@ -29,23 +30,24 @@ def rod_rows(runs):
     return rows
 
 
-def rod_section(runs):
-    header = ["model", "particles across", "dx", "Δp (mean, t ≥ t_end/2)", "σ/R", "Δp error %",
+def rod_section(runs, title="Equilibrium rod", figure_prefix="morris"):
+    L = laplace_label(runs[0])
+    header = ["model", "particles across", "dx", "Δp (mean, t ≥ t_end/2)", L, "Δp error %",
               "order vs previous resolution (from the error)", "order from successive differences (limit)",
               "late max abs(v)", "Ca = μ max abs(v) / σ", "max abs(v), last 10 %", "Ca, last 10 %", "late mean abs(v)",
               "status", "wall s"]
-    return ["### Equilibrium rod", "",
-            f"R = {fmt(runs[0].num('radius'))}, σ/R = {fmt(expected_jump(runs[0]))}, μ = {fmt(runs[0].mu)}, "
+    return [f"### {title}", "",
+            f"R = {fmt(runs[0].num('radius'))}, {L} = {fmt(expected_jump(runs[0]))}, μ = {fmt(runs[0].mu)}, "
             f"t_end = {fmt(runs[0].num('t_final'))}. Δp: mean EOS pressure inside r < R - support minus outside "
             "r > R + support, averaged over the second half of the run. Order vs previous resolution: "
-            "log(abs(e_coarse)/abs(e_fine)) / log(n_fine/n_coarse) of the Δp error against σ/R. Order from "
-            "successive differences: log(abs(Δp_2n - Δp_n) / abs(Δp_4n - Δp_2n)) / log 2, which does not use σ/R, "
+            f"log(abs(e_coarse)/abs(e_fine)) / log(n_fine/n_coarse) of the Δp error against {L}. Order from "
+            f"successive differences: log(abs(Δp_2n - Δp_n) / abs(Δp_4n - Δp_2n)) / log 2, which does not use {L}, "
             "with the geometric limit of the sequence in brackets. Late max abs(v): the largest particle speed over "
             "the second half (the parasitic current), and over the last 10 % of the run (it is still falling at t_end "
             "for most runs: the figure); late mean abs(v): the particle-mean speed averaged over the second half.",
             ""] + table(header, rod_rows(runs)) + \
-        ["![Equilibrium rod pressure jump](morris_rod_pressure_jump.png)", "",
-         "![Equilibrium rod parasitic currents](morris_parasitic.png)", ""]
+        [f"![{title} pressure jump]({figure_prefix}_rod_pressure_jump.png)", "",
+         f"![{title} parasitic currents]({figure_prefix}_parasitic.png)", ""]
 
 
 def square_rows(runs):
@@ -112,27 +114,28 @@ def fit_rows(runs, fits):
     return rows
 
 
-def oscillation_section(runs, fits):
+def oscillation_section(runs, fits, title="Oscillating rod", figure="morris_oscillation.png",
+                        deformation="D = <(x - xc)²> - <(y - yc)²>"):
     t0 = inviscid_period(runs[0])
     header = ["model", "particles across", "μ", "T from D", "T from D vs T0 %", "T from D vs viscous reference %",
               "T from quarter-drop x_c",
-              "vs T0 %", "T from x semi-axis", "vs T0 %", f"Δp (mean, t ≥ t_end/2; σ/R = {fmt(expected_jump(runs[0]))})",
+              "vs T0 %", "T from x semi-axis", "vs T0 %", f"Δp (mean, t ≥ t_end/2; {laplace_label(runs[0])} = {fmt(expected_jump(runs[0]))})",
               "late max abs(v)", "Ca", "status"]
     fit_header = ["model", "particles across", "μ", "fitted T = 2π/ω", "fitted T vs T0 %", "fitted γ",
                   "RMS residual / max abs(D)", "viscous reference (viscous_rod.py)", "fitted T vs reference %",
                   "fitted γ vs reference %", "irrotational estimate γ ≈ 2n²ν/R²"]
-    return ["### Oscillating rod", "",
+    return [f"### {title}", "",
             f"R = {fmt(runs[0].num('radius'))}, σ = {fmt(runs[0].num('sigma'))}, ρ = {fmt(RHO)} inside and out, "
             f"t_end = {fmt(runs[0].num('t_final'))}. Inviscid linear mode-2 period T0 = {t0:.4g} "
             "(reference/analytic.py). Periods from crossings of the mean (twice the mean crossing spacing; '–' = fewer "
-            "than two crossings) of the deformation moment D = <(x - xc)²> - <(y - yc)²>, of the x centre of mass "
+            f"than two crossings) of the deformation moment {deformation}, of the x centre of mass "
             f"of the drop's quarter and of the x semi-axis. Errors against T0 only for μ ≤ {INVISCID_MU_LIMIT:g}: "
             "with more viscosity the damping lengthens the period.", ""] + table(header, oscillation_rows(runs)) + \
         [f"Damped-sinusoid fit A exp(-γ t) cos(ω t + φ) + c to D(t) over t > {FIT_FROM:g} (least squares, initial "
          "guess ω = 2π/T0, γ = 10). The RMS residual relative to the largest abs(D) says how well one damped mode "
          "describes the run. The irrotational γ is an order-of-magnitude estimate (it leaves out the interface's "
          "vortical layer), not a reference.", ""] + table(fit_header, fit_rows(runs, fits)) + \
-        ["![Oscillating rod](morris_oscillation.png)", ""]
+        [f"![{title}]({figure})", ""]
 
 
 def csv_number(value):
@@ -218,10 +221,11 @@ def difference_sentences(runs):
             if not isinstance(result, tuple):
                 continue
             limit_error = result[1] / expected_jump(three[-1]) - 1
+            L = laplace_label(three[-1])
             line = (f"{model}, {three[0].n}/{three[1].n}/{three[2].n} across: successive differences shrink with "
-                    f"order {result[0]:.3g} towards Δp ≈ {result[1]:.4g} ({percent(limit_error)} % from σ/R)")
+                    f"order {result[0]:.3g} towards Δp ≈ {result[1]:.4g} ({percent(limit_error)} % from {L})")
             if trend([jump_error(r) for r in three]) != "falls at every refinement":
-                line += ", while the error against σ/R does not fall: converging, if at all, to a different value"
+                line += f", while the error against {L} does not fall: converging, if at all, to a different value"
             lines.append(line + ".")
     return lines
 
@@ -240,10 +244,9 @@ def speed_outlier_sentences(runs, what, factor=5.0):
     return lines
 
 
-def rod_findings(runs):
-    return best_jump_sentences(runs, "Equilibrium rod") + error_trend_sentences(runs, jump_error, "Δp error") + \
-        difference_sentences(runs) + [capillary_sentence(runs, "Equilibrium rod")] + \
-        speed_outlier_sentences(runs, "Equilibrium rod")
+def rod_findings(runs, what="Equilibrium rod"):
+    return best_jump_sentences(runs, what) + error_trend_sentences(runs, jump_error, "Δp error") + \
+        difference_sentences(runs) + [capillary_sentence(runs, what)] + speed_outlier_sentences(runs, what)
 
 
 def square_findings(runs):
@@ -256,11 +259,11 @@ def square_findings(runs):
         capillary_sentence(runs, "Square droplet")] + speed_outlier_sentences(runs, "Square droplet")
 
 
-def period_sentences(runs):
+def period_sentences(runs, what="Oscillating rod"):
     inviscid = [r for r in runs if r.mu <= INVISCID_MU_LIMIT]
     error = lambda r: period_error(r, r.num("period_deformation"))
     t0 = inviscid_period(runs[0])
-    lines = [f"Oscillating rod, μ ≤ {INVISCID_MU_LIMIT:g}, period from D against T0 = {t0:.4g}: " + s
+    lines = [f"{what}, μ ≤ {INVISCID_MU_LIMIT:g}, period from D against T0 = {t0:.4g}: " + s
              for s in error_trend_sentences(inviscid, error, "period error")]
     for mu in sorted({r.mu for r in inviscid}):
         reference = viscous_reference(next(r for r in inviscid if r.mu == mu))
@@ -284,7 +287,7 @@ def fit_summary(run, fit):
             f"γ {fmt(fit.damping)} ({percent(fit.damping / reference[1] - 1)} %)")
 
 
-def fit_sentences(runs, fits):
+def fit_sentences(runs, fits, what="Oscillating rod"):
     lines = []
     for mu in sorted({r.mu for r in runs}):
         fitted = [r for r in runs if r.mu == mu and fits[r.row["label"]]]
@@ -295,7 +298,7 @@ def fit_sentences(runs, fits):
         against = (f"viscous reference T {fmt(reference[0])}, γ {fmt(reference[1])}" if reference else
                    f"{NOT_AVAILABLE}; irrotational estimate γ ≈ {fmt(irrotational_damping(fitted[0]))}")
         worst = max(fitted, key=lambda r: fits[r.row["label"]].rms_relative)
-        lines.append(f"Oscillating rod, μ = {fmt(mu)}, damped fits at {top} across ({against}): "
+        lines.append(f"{what}, μ = {fmt(mu)}, damped fits at {top} across ({against}): "
                      + "; ".join(fit_summary(r, fits[r.row["label"]]) for r in finest_runs)
                      + f". Worst fit: {worst.model} {worst.n} across, RMS residual "
                      f"{fmt(100 * fits[worst.row['label']].rms_relative, '.2g')} % of max abs(D).")

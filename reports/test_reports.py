@@ -2,7 +2,8 @@
 record's keys, selections, the tolerance gate, refusing a folder without a record),
 make_report's reuse rule (a result is reused only when complete, of the same command and newer
 than the program) and provenance table, and accuracy_cost's pure functions (Pareto front, the
-cheapest configuration at a target error, convergence). Run: /usr/bin/python3 -m unittest reports/test_reports.py
+cheapest configuration at a target error, convergence), and the 3D cases' analytic values in the
+Morris numbers. Run: /usr/bin/python3 -m unittest reports/test_reports.py
 """
 import json
 import os
@@ -17,6 +18,8 @@ HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 import accuracy_cost  # noqa: E402
 import make_report  # noqa: E402
+import morris_numbers  # noqa: E402
+import morris_runs  # noqa: E402
 
 HEADER = "label,case,model,kernel,hdx,particles_across,mu,pressure_jump,wall_seconds\n"
 
@@ -177,6 +180,24 @@ class AccuracyCostSection(unittest.TestCase):
         self.assertTrue((tmp / "eq.png").exists() and (tmp / "eq.csv").exists())
         none = accuracy_cost.section("equilibrium_rod", runs[:1], "one", tmp)
         self.assertIn("| 1% | none reaches it | | | | | |", none)
+
+
+class SphereNumbers(unittest.TestCase):
+    def run_of(self, case):
+        return morris_runs.Run({"case": case, "sigma": "1", "radius": "0.25", "mu": "0.005", "pressure_jump": "8.8",
+                                "kernel": "wendland_c2", "hdx": "1.5", "particles_across": "30"})
+
+    def test_a_sphere_is_measured_against_2_sigma_over_r_and_lambs_3d_mode_2_period(self):
+        sphere, rod = self.run_of("static_sphere"), self.run_of("equilibrium_rod")
+        self.assertEqual((sphere.dim, rod.dim), (3, 2))
+        self.assertAlmostEqual(morris_numbers.expected_jump(sphere), 8.0, places=12)
+        self.assertAlmostEqual(morris_numbers.expected_jump(rod), 4.0, places=12)
+        self.assertAlmostEqual(morris_numbers.jump_error(sphere), 0.1, places=12)
+        # omega^2 = 24 sigma / (5 rho R^3) for n = 2, equal densities (FORMULATION.md §7)
+        period = morris_numbers.inviscid_period(self.run_of("oscillating_sphere"))
+        self.assertAlmostEqual(period, 2 * 3.141592653589793 / (24 / (5 * 0.25 ** 3)) ** 0.5, places=12)
+        self.assertEqual(morris_numbers.laplace_label(sphere), "2σ/R")
+        self.assertIsNone(morris_numbers.viscous_reference(sphere))  # viscous_rod.py is a 2D rod
 
 
 class Demote(unittest.TestCase):

@@ -266,6 +266,22 @@ TEST_F(SceneTest, OscillatingRodVelocity) {
                "initial.velocity.V0", "must be > 0", false);
 }
 
+TEST_F(SceneTest, DropModeTwoVelocity) {
+  const std::string random = "{ type = \"random\", speed = 0.05, seed = 1 }";
+  const SceneConfig config =
+      read(replaced(flat_interface, random, "{ type = \"drop_mode2\", U = 0.5, radius = 0.2, center = [0.25, 0.5] }"));
+  EXPECT_EQ(config.initial_velocity.type, InitialVelocityConfig::Type::drop_mode2);
+  EXPECT_EQ(config.initial_velocity.U, 0.5);
+  EXPECT_EQ(config.initial_velocity.radius, 0.2);
+  EXPECT_EQ(config.initial_velocity.center[1], 0.5);
+  expect_error(replaced(flat_interface, random, "{ type = \"drop_mode2\", U = 0.5, center = [0.25, 0.5] }"),
+               "initial.velocity.radius", "missing required key");
+  expect_error(replaced(flat_interface, random, "{ type = \"drop_mode2\", U = 0.5, radius = 0, center = [0.25, 0.5] }"),
+               "initial.velocity.radius", "must be > 0", false);
+  expect_error(replaced(flat_interface, random, "{ type = \"drop_mode2\", U = 0.5, radius = 0.2, center = [0.25] }"),
+               "initial.velocity.center", "", false);
+}
+
 TEST_F(SceneTest, NonPositiveSpacingAndSmoothingLength) {
   expect_error(replaced(flat_interface, "dx = 0.01", "dx = 0"), "discretization.dx", "must be > 0 and finite (got 0)");
   expect_error(replaced(flat_interface, "dx = 0.01", "dx = -0.01"), "discretization.dx",

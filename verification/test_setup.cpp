@@ -203,6 +203,47 @@ TEST(InitialVelocity, OscillatingRodFieldIsDivergenceFreeMode2) {
   EXPECT_EQ(oscillating_rod_velocity(c, c, V0, r0), Vec<2>::Zero());
 }
 
+// The drop's mode-2 potential flow (setup/initial_velocity.hpp), in 2D and 3D: (1) divergence-free
+// inside and outside (both are gradients of harmonic functions; a central difference of step e
+// leaves O(e^2) of the third derivatives, ~1e-8 of U/R here); (2) the radial velocity is
+// continuous across r = R (the tangential one jumps: a vortex sheet of the inviscid mode) and
+// equals U P(x)/P(pole) there, U at the poles; (3) the radial velocity at the surface has the
+// angular shape of P: v_r(R, theta) = U cos(2 theta) in 2D and U P2(cos theta) in 3D.
+template <int Dim>
+void expect_drop_mode2_field() {
+  const Real R = 0.25, U = 0.5, e = 1e-5;
+  const Vec<Dim> c = Vec<Dim>::Constant(0.5);
+  auto v = [&](const Vec<Dim>& x) { return drop_mode2_velocity<Dim>(x, c, R, U); };
+  Real largest_divergence = 0;
+  for (Real r : {0.1, 0.2, 0.3, 0.45})
+    for (int i = 0; i < 12; ++i) {
+      Vec<Dim> d = Vec<Dim>::Zero();
+      d[0] = std::cos(0.37 + 0.5 * i), d[1] = std::sin(0.37 + 0.5 * i);
+      if constexpr (Dim == 3) d = Vec<3>(d[0] * std::cos(0.3 * i), d[1], d[0] * std::sin(0.3 * i));
+      const Vec<Dim> x = c + r * d.normalized();
+      Real divergence = 0;
+      for (int k = 0; k < Dim; ++k) {
+        const Vec<Dim> step = e * Vec<Dim>::Unit(k);
+        divergence += (v(x + step)[k] - v(x - step)[k]) / (2 * e);
+      }
+      largest_divergence = std::max(largest_divergence, std::abs(divergence));
+      if (r != 0.2) continue;  // the surface checks at this direction, just inside and outside R
+      const Vec<Dim> n = d.normalized(), inside = c + R * (1 - 1e-12) * n, outside = c + R * (1 + 1e-12) * n;
+      const Real cos_theta = n[0];
+      const Real shape = Dim == 2 ? 2 * cos_theta * cos_theta - 1 : 0.5 * (3 * cos_theta * cos_theta - 1);
+      EXPECT_NEAR(v(inside).dot(n), U * shape, 1e-9 * U);
+      EXPECT_NEAR(v(outside).dot(n), U * shape, 1e-9 * U);
+    }
+  EXPECT_LT(largest_divergence, 1e-6 * U / R);
+  Vec<Dim> pole = c;
+  pole[0] += R;
+  EXPECT_NEAR(v(pole)[0], U, 1e-12);
+  EXPECT_EQ(v(c), Vec<Dim>::Zero());
+}
+
+TEST(InitialVelocity, DropModeTwoFieldIsHarmonicWithContinuousNormalVelocity2D) { expect_drop_mode2_field<2>(); }
+TEST(InitialVelocity, DropModeTwoFieldIsHarmonicWithContinuousNormalVelocity3D) { expect_drop_mode2_field<3>(); }
+
 class ParticleCsvTest : public ::testing::Test {
  protected:
   std::filesystem::path write(const std::string& content) {

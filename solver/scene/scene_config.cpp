@@ -108,11 +108,15 @@ void read_initial(SceneDocument& doc, SceneConfig& config) {
     if (config.dim != 2) doc.fail("initial.velocity.type", "\"oscillating_rod\" is a 2D velocity field (dim = 2)");
     velocity.V0 = positive(doc, "initial.velocity.V0");
     velocity.r0 = positive(doc, "initial.velocity.r0");
-    const std::array<Real, 3> center = per_axis<Real>(doc, "initial.velocity.center", 2);
-    velocity.center = {center[0], center[1]};
+    velocity.center = per_axis<Real>(doc, "initial.velocity.center", 2);
+  } else if (type == "drop_mode2") {
+    velocity.type = InitialVelocityConfig::Type::drop_mode2;
+    velocity.U = positive(doc, "initial.velocity.U");
+    velocity.radius = positive(doc, "initial.velocity.radius");
+    velocity.center = per_axis<Real>(doc, "initial.velocity.center", config.dim);
   } else {
     doc.fail("initial.velocity.type",
-             "expected \"zero\", \"random\", \"file\" or \"oscillating_rod\", got \"" + type + "\"");
+             "expected \"zero\", \"random\", \"file\", \"oscillating_rod\" or \"drop_mode2\", got \"" + type + "\"");
   }
 }
 

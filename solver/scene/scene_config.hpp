@@ -38,12 +38,13 @@ struct RegionConfig {
 };
 
 struct InitialVelocityConfig {
-  enum class Type { zero, random, file, oscillating_rod };
+  enum class Type { zero, random, file, oscillating_rod, drop_mode2 };
   Type type = Type::zero;  // file: velocities from the particle CSV's u,v[,w] columns
   Real speed = 0;          // random: magnitude of every particle's velocity (>= 0) ...
   std::uint64_t seed = 0;  // ... random directions from this seed; the mean is then subtracted
   Real V0 = 0, r0 = 0;     // oscillating_rod (FORMULATION.md §6.5, 2D): amplitude and decay length ...
-  std::array<Real, 2> center{};  // ... about this centre
+  Real U = 0, radius = 0;  // drop_mode2 (2D or 3D): radial speed at the poles and the drop's radius ...
+  std::array<Real, 3> center{};  // ... either about this centre (unused components 0)
 };
 
 struct SceneConfig {

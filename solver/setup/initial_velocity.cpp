@@ -47,7 +47,21 @@ Vec<2> oscillating_rod_velocity(const Vec<2>& position, const Vec<2>& center, Re
   return Vec<2>(decay * d[0] * (1 - d[1] * d[1] / (r0 * r)), -decay * d[1] * (1 - d[0] * d[0] / (r0 * r)));
 }
 
+template <int Dim>
+Vec<Dim> drop_mode2_velocity(const Vec<Dim>& position, const Vec<Dim>& center, Real radius, Real U) {
+  const Vec<Dim> x = position - center;
+  Vec<Dim> grad_P = -x * (Dim == 2 ? 2 : 1);  // P = x^2 - y^2 (2D), x^2 - (y^2 + z^2)/2 (3D)
+  grad_P[0] = 2 * x[0];
+  const Real P = 0.5 * x.dot(grad_P), A = U / (2 * radius), r2 = x.squaredNorm();
+  if (r2 < radius * radius) return A * grad_P;
+  constexpr int m = Dim + 2;
+  const Real B = -2 * A * std::pow(radius, m) / Dim, r_m = std::pow(r2, -0.5 * m);
+  return B * r_m * (grad_P - m * P / r2 * x);
+}
+
 template void assign_random_velocities<2>(std::span<Vec<2>>, std::span<const Real>, Real, std::uint64_t);
 template void assign_random_velocities<3>(std::span<Vec<3>>, std::span<const Real>, Real, std::uint64_t);
+template Vec<2> drop_mode2_velocity<2>(const Vec<2>&, const Vec<2>&, Real, Real);
+template Vec<3> drop_mode2_velocity<3>(const Vec<3>&, const Vec<3>&, Real, Real);
 
 }  // namespace sphst

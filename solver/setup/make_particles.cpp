@@ -44,6 +44,11 @@ Particles<Dim> make_particles(const SceneConfig& scene) {
     if (v0.type == InitialVelocityConfig::Type::oscillating_rod)
       for (std::size_t s = 0; s < p.velocity.size(); ++s)
         p.velocity[s] = oscillating_rod_velocity(p.position[s], Vec<2>(v0.center[0], v0.center[1]), v0.V0, v0.r0);
+  if (v0.type == InitialVelocityConfig::Type::drop_mode2) {
+    Vec<Dim> center;
+    for (int k = 0; k < Dim; ++k) center[k] = v0.center[static_cast<std::size_t>(k)];
+    for (std::size_t s = 0; s < p.velocity.size(); ++s) p.velocity[s] = drop_mode2_velocity<Dim>(p.position[s], center, v0.radius, v0.U);
+  }
   return p;
 }
 

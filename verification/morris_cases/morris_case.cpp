@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <stdexcept>
 
 #include "case_loop.hpp"
@@ -17,10 +18,16 @@
 
 namespace sphst::morris_cases {
 
+constexpr DropCase all_drop_cases[] = {DropCase::equilibrium_rod, DropCase::square_droplet, DropCase::oscillating_rod,
+                                      DropCase::static_sphere, DropCase::oscillating_sphere};
+
 DropCase parse_drop_case(const std::string& name) {
-  for (DropCase c : {DropCase::equilibrium_rod, DropCase::square_droplet, DropCase::oscillating_rod})
+  std::string names;
+  for (DropCase c : all_drop_cases) {
     if (name == drop_case_name(c)) return c;
-  throw std::invalid_argument("unknown case '" + name + "' (equilibrium_rod, square_droplet, oscillating_rod)");
+    names += std::string(names.empty() ? "" : ", ") + drop_case_name(c);
+  }
+  throw std::invalid_argument("unknown case '" + name + "' (" + names + ")");
 }
 
 const char* drop_case_name(DropCase c) {
@@ -28,14 +35,18 @@ const char* drop_case_name(DropCase c) {
     case DropCase::equilibrium_rod: return "equilibrium_rod";
     case DropCase::square_droplet: return "square_droplet";
     case DropCase::oscillating_rod: return "oscillating_rod";
+    case DropCase::static_sphere: return "static_sphere";
+    case DropCase::oscillating_sphere: return "oscillating_sphere";
   }
   return "";
 }
 
 std::string DropCaseConfig::label() const {
   char text[200];
-  std::snprintf(text, sizeof text, "%s_%s_%s_hdx%g_n%d", drop_case_name(drop_case), surface_tension_model<2>(model).name,
-                std::string(kernel_name(kernel)).c_str(), hdx, particles_across);
+  char hdx_text[32] = "scene";
+  if (hdx) std::snprintf(hdx_text, sizeof hdx_text, "%g", *hdx);
+  std::snprintf(text, sizeof text, "%s_%s_%s_hdx%s_n%d", drop_case_name(drop_case), surface_tension_model<2>(model).name,
+                kernel ? std::string(kernel_name(*kernel)).c_str() : "scene", hdx_text, particles_across);
   std::string name = text;
   if (mu) {
     std::snprintf(text, sizeof text, "_mu%g", *mu);
@@ -45,11 +56,12 @@ std::string DropCaseConfig::label() const {
 }
 
 SceneConfig drop_case_scene(const DropCaseConfig& config) {
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/morris" /
+  const bool sphere = config.drop_case == DropCase::static_sphere || config.drop_case == DropCase::oscillating_sphere;
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / (sphere ? "scenes/sphere_3d" : "scenes/morris") /
                                           (std::string(drop_case_name(config.drop_case)) + ".toml"));
   cases::override_surface_tension(doc, config.model, doc.get<double>("physics.surface_tension.sigma"));
-  cases::override_string(doc, "discretization.kernel", std::string(kernel_name(config.kernel)));
-  cases::override_number(doc, "discretization.hdx", config.hdx);
+  if (config.kernel) cases::override_string(doc, "discretization.kernel", std::string(kernel_name(*config.kernel)));
+  if (config.hdx) cases::override_number(doc, "discretization.hdx", *config.hdx);
   cases::override_number(doc, "discretization.dx", 1.0 / config.particles_across);
   if (config.mu) cases::override_viscosity(doc, *config.mu);
   if (config.t_end) cases::override_number(doc, "time.t_end", *config.t_end);
@@ -59,26 +71,38 @@ SceneConfig drop_case_scene(const DropCaseConfig& config) {
 
 namespace {
 
-// The drop's nominal radius: the disc's, or the equal-area circle's for the square.
+// The drop's nominal radius: the disc's (ball's), or the equal-area circle's for the square.
 Real nominal_radius(const SceneConfig& scene) {
   const RegionConfig& r = scene.regions.at(0);
   if (r.shape == RegionConfig::Shape::ball) return r.radius;
-  return std::sqrt((r.max[0] - r.min[0]) * (r.max[1] - r.min[1]) / std::acos(-1.0));
+  return std::sqrt((r.max[0] - r.min[0]) * (r.max[1] - r.min[1]) / std::numbers::pi);
 }
 
-Vec<2> nominal_center(const SceneConfig& scene) {
+template <int Dim>
+Vec<Dim> nominal_center(const SceneConfig& scene) {
   const RegionConfig& r = scene.regions.at(0);
-  if (r.shape == RegionConfig::Shape::ball) return Vec<2>(r.center[0], r.center[1]);
-  return Vec<2>(0.5 * (r.min[0] + r.max[0]), 0.5 * (r.min[1] + r.max[1]));
+  Vec<Dim> c;
+  for (int k = 0; k < Dim; ++k) {
+    const auto s = static_cast<std::size_t>(k);
+    c[k] = r.shape == RegionConfig::Shape::ball ? r.center[s] : 0.5 * (r.min[s] + r.max[s]);
+  }
+  return c;
 }
+
+// Radius of the disc (ball) of this area (volume), and the length (area) of its boundary.
+Real equal_volume_radius(int dim, Real volume) {
+  return dim == 2 ? std::sqrt(volume / std::numbers::pi) : std::cbrt(3 * volume / (4 * std::numbers::pi));
+}
+Real sphere_surface(int dim, Real radius) { return dim == 2 ? 2 * std::numbers::pi * radius : 4 * std::numbers::pi * radius * radius; }
 
 // Measures the drop (phase 1) in the frame of its centroid; positions by minimum image from the
 // nominal centre, so a drop across the periodic boundary is measured whole.
-DropSample measure(const Simulation<2>& sim, const Domain<2>& domain, const Diagnostics& d, Real t, const Vec<2>& center,
+template <int Dim>
+DropSample measure(const Simulation<Dim>& sim, const Domain<Dim>& domain, const Diagnostics& d, Real t, const Vec<Dim>& center,
                    Real radius, Real support, Real dx) {
   const auto& p = sim.particles();
   const auto n = static_cast<std::size_t>(p.owned);
-  Vec<2> centroid = Vec<2>::Zero();
+  Vec<Dim> centroid = Vec<Dim>::Zero();
   Real drop_mass = 0, drop_volume = 0, speed_sum = 0;
   for (std::size_t a = 0; a < n; ++a) {
     speed_sum += p.velocity[a].norm();
@@ -88,13 +112,14 @@ DropSample measure(const Simulation<2>& sim, const Domain<2>& domain, const Diag
     drop_volume += p.mass[a] / p.density[a];
   }
   centroid /= drop_mass;
-  const Real dividing = std::sqrt(drop_volume / std::acos(-1.0)), margin = crossing_margin_dx * dx;
-  Real xx = 0, yy = 0, x_min = 0, x_max = 0, corner = 0, quarter_x = 0, quarter_mass = 0;
+  const Real dividing = equal_volume_radius(Dim, drop_volume), margin = crossing_margin_dx * dx;
+  Vec<Dim> second_moment = Vec<Dim>::Zero();  // sum m x_k^2 over the drop
+  Real x_min = 0, x_max = 0, corner = 0, quarter_x = 0, quarter_mass = 0;
   Real p_in = 0, p_out = 0, misplaced = 0;
   Index n_in = 0, n_out = 0;
   int crossed = 0;
   for (std::size_t a = 0; a < n; ++a) {
-    const Vec<2> r = domain.minimum_image(p.position[a] - center) - centroid;
+    const Vec<Dim> r = domain.minimum_image(p.position[a] - center) - centroid;
     const Real distance = r.norm();
     if (distance < radius - support) p_in += p.pressure[a], ++n_in;
     if (distance > radius + support) p_out += p.pressure[a], ++n_out;
@@ -102,48 +127,51 @@ DropSample measure(const Simulation<2>& sim, const Domain<2>& domain, const Diag
     if (wrong_side > 0) misplaced += p.mass[a] / p.density[a] * wrong_side;
     crossed += wrong_side > margin;
     if (p.phase[a] != 1) continue;
-    xx += p.mass[a] * r[0] * r[0];
-    yy += p.mass[a] * r[1] * r[1];
+    second_moment += p.mass[a] * r.cwiseProduct(r);
     x_min = std::min(x_min, r[0]);
     x_max = std::max(x_max, r[0]);
     corner = std::max(corner, distance);
     if (r[0] > 0 && r[1] > 0) quarter_x += p.mass[a] * r[0], quarter_mass += p.mass[a];
   }
+  const Vec<Dim> mean_square = second_moment / drop_mass;
   DropSample s{};
   s.t = t;
   s.kinetic_energy = d.kinetic_energy;
   s.max_speed = d.max_speed;
   s.mean_speed = speed_sum / static_cast<Real>(n);
   s.pressure_jump = (n_in > 0 && n_out > 0) ? p_in / static_cast<Real>(n_in) - p_out / static_cast<Real>(n_out) : NAN;
-  s.deformation = (xx - yy) / drop_mass;
+  s.deformation = mean_square[0] - mean_square.tail(Dim - 1).sum() / (Dim - 1);
   s.x_semi_axis = 0.5 * (x_max - x_min);
   s.quarter_com_x = quarter_mass > 0 ? quarter_x / quarter_mass : 0;
-  s.equivalent_radius = std::sqrt(2 * (xx + yy) / drop_mass);
+  s.equivalent_radius = std::sqrt((Dim + 2) / Real(Dim) * mean_square.sum());  // <r^2> = d R^2 / (d + 2) in a ball
   s.corner_radius = corner;
   s.dividing_radius = dividing;
   s.crossed = crossed;
-  s.transition_width = std::sqrt(misplaced / (std::acos(-1.0) * dividing));  // DropSample::transition_width
+  s.transition_width = std::sqrt(2 * misplaced / sphere_surface(Dim, dividing));  // DropSample::transition_width
   return s;
 }
 
-}  // namespace
-
-DropCaseResult run_drop_case(const DropCaseConfig& config) {
-  const SceneConfig scene = drop_case_scene(config);
-  Simulation<2> sim(scene, make_particles<2>(scene));
-  const Domain<2> domain = make_domain<2>(scene);
+template <int Dim>
+DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& scene) {
+  Simulation<Dim> sim(scene, make_particles<Dim>(scene));
+  const Domain<Dim> domain = make_domain<Dim>(scene);
   DropCaseResult result;
   result.config = config;
+  result.config.kernel = scene.kernel;
+  result.config.hdx = scene.hdx;
+  result.dim = Dim;
   result.radius = nominal_radius(scene);
   result.support = sim.model().support();
   result.dx = scene.dx;
   result.mu = scene.phases[0].mu;
   result.sigma = scene.physics.surface_tension.sigma;
+  result.rho_out = scene.phases.at(0).rho0;
+  result.rho_in = scene.phases.at(1).rho0;
   result.particles = sim.particles().owned;
   result.fixed_dt = scene.dt;
   result.initial_limits = sim.time_step_limits(sim.diagnostics().max_speed);
   check_fixed_time_step(scene, result.initial_limits);  // as `sphst run` does: a run past a limit by mistake reports garbage
-  const Vec<2> center = nominal_center(scene);
+  const Vec<Dim> center = nominal_center<Dim>(scene);
   const auto start = std::chrono::steady_clock::now();
   result.samples.push_back(measure(sim, domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
   const cases::LoopEnd end = cases::run_case_loop(
@@ -158,6 +186,22 @@ DropCaseResult run_drop_case(const DropCaseConfig& config) {
   result.blow_up_particle = end.blow_up_particle;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+}  // namespace
+
+DropCaseResult run_drop_case(const DropCaseConfig& config) {
+  const SceneConfig scene = drop_case_scene(config);
+  return scene.dim == 2 ? run_drop_case<2>(config, scene) : run_drop_case<3>(config, scene);
+}
+
+double laplace_pressure_jump(const DropCaseResult& result) { return (result.dim - 1) * result.sigma / result.radius; }
+
+double inviscid_mode2_period(const DropCaseResult& r) {
+  const double n = 2, R3 = std::pow(r.radius, 3);
+  const double omega2 = r.dim == 2 ? n * (n * n - 1) * r.sigma / ((r.rho_in + r.rho_out) * R3)
+                                   : n * (n - 1) * (n + 1) * (n + 2) * r.sigma / (((n + 1) * r.rho_in + n * r.rho_out) * R3);
+  return 2 * std::numbers::pi / std::sqrt(omega2);
 }
 
 double mean_pressure_jump(const DropCaseResult& result, double t_from) {

@@ -1,6 +1,8 @@
 #pragma once
-// The Morris (2000) drop cases (FORMULATION.md §6.3-6.5; issue: Morris cases): the scene files
-// scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml run with a chosen
+// The Morris (2000) drop cases (FORMULATION.md §6.3-6.5; issue: Morris cases) and their 3D
+// counterparts (§6.8; issue: beyond Morris): the scene files
+// scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml and
+// scenes/sphere_3d/{static_sphere,oscillating_sphere}.toml run with a chosen
 // surface-tension model, kernel, hdx, resolution and viscosity, and the drop measured every
 // `record_every` steps: pressure jump, parasitic speeds, shape (deformation moment, x
 // semi-axis, quarter-drop centre of mass, equivalent radius) and the sharpness of the interface
@@ -18,16 +20,18 @@
 
 namespace sphst::morris_cases {
 
-enum class DropCase { equilibrium_rod, square_droplet, oscillating_rod };
+enum class DropCase { equilibrium_rod, square_droplet, oscillating_rod, static_sphere, oscillating_sphere };
 DropCase parse_drop_case(const std::string& name);
 const char* drop_case_name(DropCase c);
 
 struct DropCaseConfig {
   DropCase drop_case = DropCase::equilibrium_rod;
   SurfaceTensionModel model = SurfaceTensionModel::csf;
-  KernelType kernel = KernelType::quintic;
-  double hdx = 1.5;
-  int particles_across = 50;    // of the unit box: dx = 1 / particles_across
+  // The scene's when not given (quintic, hdx 1.5 in the Morris scenes; Wendland C2, hdx 1.5 in the
+  // 3D ones); run_drop_case's result holds the ones it ran with.
+  std::optional<KernelType> kernel;
+  std::optional<double> hdx;
+  int particles_across = 50;    // of the unit box: dx = 1 / particles_across (the 3D cases' too)
   std::optional<double> mu;     // both phases; the scene's when not given
   std::optional<double> t_end;  // the scene's when not given
   int record_every = 10;
@@ -35,7 +39,7 @@ struct DropCaseConfig {
   // sound speed, density or fixed dt: "time.dt=1e-4", "time.allow_unstable_dt=true"). A fixed
   // time.dt is used as it is, whatever the limits; label() does not name these.
   std::vector<std::string> overrides;
-  std::string label() const;  // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50"
+  std::string label() const;  // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50" ("scene" for a kernel or hdx not given)
 };
 
 // A particle has crossed the interface when it lies more than this many dx on the wrong side of
@@ -50,26 +54,28 @@ struct DropSample {
   double t;
   double kinetic_energy, max_speed, mean_speed;
   double pressure_jump;        // mean p (EOS, not p*) inside r < R - support minus outside r > R + support
-  double deformation;          // D = <(x - xc)^2> - <(y - yc)^2> over the drop
+  double deformation;          // D = <(x - xc)^2> - <(y - yc)^2> over the drop; 3D: <x^2> - (<y^2> + <z^2>)/2 (mode 2 about x)
   double x_semi_axis;          // half the x-extent of the drop
   double quarter_com_x;        // x - xc of the centre of mass of the drop's quarter x > xc, y > yc
-  double equivalent_radius;    // sqrt(2 <|x - xc|^2>): R for a disc
+  double equivalent_radius;    // sqrt(2 <|x - xc|^2>): R for a disc; sqrt(5/3 <|x - xc|^2>) for a ball
   double corner_radius;        // largest |x - xc| over the drop (a square's corner, a circle's R)
-  double dividing_radius;      // R_d = sqrt(V_drop / pi), V_drop = sum of m / rho over the drop: the equal-area circle
+  double dividing_radius;      // R_d = sqrt(V_drop / pi) (3D: cbrt(3 V_drop / (4 pi))), V_drop = sum of m / rho over the drop
   int crossed;                 // particles more than crossing_margin_dx dx on the wrong side of R_d
   // rms width of the radial colour transition: the phase fraction f(r) falls from 1 to 0 across
   // the interface, and the variance of -f'(r) about R_d is 2 int (r - R_d)(f - H(R_d - r)) dr (by
-  // parts); with the area element 2 pi R_d dr it is, over the particles on the wrong side of R_d,
-  // sum V |r - R_d| / (pi R_d). Zero for a sharp interface whatever the lattice; dx when about half
+  // parts); with the volume element S dr (S = 2 pi R_d, 3D 4 pi R_d^2) it is, over the particles on
+  // the wrong side of R_d, 2 sum V |r - R_d| / S. Zero for a sharp interface whatever the lattice; dx when about half
   // of the particle pairs either side of the interface have swapped.
   double transition_width;
 };
 
 struct DropCaseResult {
   DropCaseConfig config;
+  int dim = 2;
   double radius = 0;   // the nominal radius the pressure-jump regions are measured from
   double support = 0;  // the model's support radius
   double dx = 0, mu = 0, sigma = 0;
+  double rho_in = 1, rho_out = 1;  // phase 1's and phase 0's rho0
   std::vector<DropSample> samples;
   bool blown_up = false;
   std::string blow_up_reason;
@@ -85,6 +91,13 @@ struct DropCaseResult {
 SceneConfig drop_case_scene(const DropCaseConfig& config);
 
 DropCaseResult run_drop_case(const DropCaseConfig& config);
+
+// Young-Laplace: sigma / R (2D), 2 sigma / R (3D) (FORMULATION.md §7).
+double laplace_pressure_jump(const DropCaseResult& result);
+
+// The inviscid mode-2 period of the drop (FORMULATION.md §7, Lamb 1932 §275 in 3D) with the
+// scene's two densities (phase 1 inside).
+double inviscid_mode2_period(const DropCaseResult& result);
 
 // Mean pressure jump over the samples with t >= t_from.
 double mean_pressure_jump(const DropCaseResult& result, double t_from);

@@ -5,11 +5,13 @@
 // square_droplet (final radius and jump vs the equal-area circle; 40/80 across, t = 3),
 // oscillating_rod (periods of the deformation moment, quarter-drop centre and x semi-axis, with the
 // inviscid mode-2 period for reference; 25/50/100 across, t = 1, the scene's mu = 0.005 and 0.05;
-// reports/morris_report.py compares them with the viscous reference).
+// reports/morris_report.py compares them with the viscous reference), and the 3D cases
+// static_sphere (pressure jump vs 2 sigma/R; 20/30/40 across, t = 1) and oscillating_sphere
+// (periods against the inviscid 3D mode-2 period; 20/30/40 across, t = 1).
 // --quick: the coarsest resolution only, for a fifth of the time (the oscillating rod: all of
 // it). Writes OUT_DIR/CASE_summary.csv (one row per run), OUT_DIR/CASE_series.csv (the samples)
 // and OUT_DIR/provenance.json (reports/SCHEMA.md). --model, --resolution, --mu: only that model, particles across
-// the box, viscosity (instead of the plan's); --kernel, --hdx: instead of the scene's quintic, 1.5;
+// the box, viscosity (instead of the plan's); --kernel, --hdx: instead of the scene's (Morris: quintic, 1.5; 3D: wendland_c2, 1.5);
 // --study: the study name its record gives (default morris_CASE, morris_CASE_quick), so that a
 // study made of these runs (reports/accuracy_cost.py) is not read as the Morris study itself.
 #include <cmath>
@@ -42,6 +44,8 @@ Plan plan_for(DropCase c, bool quick) {
     case DropCase::equilibrium_rod: plan = {{25, 50, 100}, 2.0, 0.4, {std::nullopt}}; break;
     case DropCase::square_droplet: plan = {{40, 80}, 3.0, 0.6, {std::nullopt}}; break;
     case DropCase::oscillating_rod: plan = {{25, 50, 100}, 1.0, 1.0, {std::nullopt, 0.05}}; break;
+    case DropCase::static_sphere: plan = {{20, 30, 40}, 1.0, 0.3, {std::nullopt}}; break;
+    case DropCase::oscillating_sphere: plan = {{20, 30, 40}, 1.0, 1.0, {std::nullopt}}; break;
   }
   if (quick) {
     plan.resolutions.resize(1);
@@ -66,8 +70,8 @@ int main(int argc, char** argv) {
   std::string study;  // the record's study name (reports/SCHEMA.md): a study built on these runs names its own
   int only_resolution = 0;
   std::optional<double> only_mu;
-  KernelType kernel = KernelType::quintic;
-  double hdx = 1.5;
+  std::optional<KernelType> kernel;  // the scene's when not given
+  std::optional<double> hdx;
   std::vector<SurfaceTensionModel> models = all_surface_tension_models();
   for (int i = 3; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -122,6 +126,7 @@ int main(int argc, char** argv) {
         c.t_end = plan.t_end;
         c.record_every = std::max(1, n / 10);
         const DropCaseResult r = run_drop_case(c);
+        c = r.config;  // with the kernel and hdx it ran with
         const DropSample& last = r.samples.back();
         const double t_late = 0.5 * last.t;  // the second half of the run: past the start-up transient
         const double late_speed = late_max_speed(r, t_late), Ca = capillary_number(r, t_late);
@@ -132,23 +137,23 @@ int main(int argc, char** argv) {
           quarter.push_back(s.quarter_com_x);
           semi_axis.push_back(s.x_semi_axis);
         }
-        const double jump = mean_pressure_jump(r, t_late), expected = r.sigma / r.radius;
-        const double inviscid = 2 * std::acos(-1.0) / std::sqrt(6 * r.sigma / (2 * std::pow(r.radius, 3)));  // §7, rho 1/1
+        const double jump = mean_pressure_jump(r, t_late), expected = laplace_pressure_jump(r);
+        const bool oscillating = drop_case == DropCase::oscillating_rod || drop_case == DropCase::oscillating_sphere;
         const auto T_D = period_from_crossings(t, deformation), T_Q = period_from_crossings(t, quarter),
                    T_X = period_from_crossings(t, semi_axis);
-        std::printf("%-48s %-8s t %.3f  dp %.4f (sigma/R %.4f)  vmax(late) %.3e  Ca %.2e  R_eq %.4f  corner %.4f  "
+        std::printf("%-48s %-8s t %.3f  dp %.4f (Laplace %.4f)  vmax(late) %.3e  Ca %.2e  R_eq %.4f  corner %.4f  "
                     "T_D %s  %.0f s\n",
                     c.label().c_str(), r.blown_up ? "BLOWN_UP" : "ok", last.t, jump, expected, late_speed,
                     Ca, last.equivalent_radius, last.corner_radius,
                     T_D ? std::to_string(*T_D).c_str() : "-", r.wall_seconds);
         std::fflush(stdout);
-        summary << c.label() << ',' << name << ',' << surface_tension_model<2>(model).name << ',' << kernel_name(c.kernel)
-                << ',' << c.hdx << ',' << n << ',' << r.dx << ',' << r.mu << ',' << r.sigma << ',' << r.radius << ','
+        summary << c.label() << ',' << name << ',' << surface_tension_model<2>(model).name << ',' << kernel_name(*c.kernel)
+                << ',' << *c.hdx << ',' << n << ',' << r.dx << ',' << r.mu << ',' << r.sigma << ',' << r.radius << ','
                 << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.particles << ','
                 << r.wall_seconds << ',' << jump << ',' << expected << ',' << late_speed << ','
                 << Ca << ',' << last.equivalent_radius << ',' << last.corner_radius << ','
                 << optional_number(T_D) << ',' << optional_number(T_Q) << ',' << optional_number(T_X) << ','
-                << (drop_case == DropCase::oscillating_rod ? std::to_string(inviscid) : "") << '\n';
+                << (oscillating ? std::to_string(inviscid_mode2_period(r)) : "") << '\n';
         for (const DropSample& s : r.samples)
           series << c.label() << ',' << s.t << ',' << s.kinetic_energy << ',' << s.max_speed << ',' << s.mean_speed << ','
                  << s.pressure_jump << ',' << s.deformation << ',' << s.x_semi_axis << ',' << s.quarter_com_x << ','
