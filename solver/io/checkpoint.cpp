@@ -51,6 +51,7 @@ void write_checkpoint(const std::filesystem::path& file, const RunCursor& cursor
                                    {"real", real_name()},
                                    {"byte_order", native_byte_order},
                                    {"particles", particles.owned},
+                                   {"walls", particles.walls},
                                    {"step", cursor.step},
                                    {"t", cursor.t},  // JSON numbers round-trip exactly
                                    {"initial_kinetic_energy", cursor.initial_kinetic_energy},
@@ -105,6 +106,7 @@ CheckpointFile::CheckpointFile(std::filesystem::path file, int dim) : file_(std:
     expect("real", real_name(), std::string("this program computes in ") + real_name());
     expect("byte_order", native_byte_order, std::string("this machine is ") + native_byte_order + "-endian");
     particles_ = header.at("particles").get<Index>();
+    walls_ = header.value("walls", Index{0});  // absent before walls existed
     max_acceleration_ = header.at("max_acceleration").get<Real>();
     cursor_.step = header.at("step").get<Index>();
     cursor_.t = header.at("t").get<Real>();
@@ -121,7 +123,8 @@ CheckpointFile::CheckpointFile(std::filesystem::path file, int dim) : file_(std:
   } catch (const nlohmann::json::exception& error) {
     throw CheckpointError(file_, std::string("malformed header: ") + error.what());
   }
-  if (particles_ <= 0 || cursor_.step < 0) throw CheckpointError(file_, "malformed header: no particles or a negative step");
+  if (particles_ <= 0 || walls_ < 0 || cursor_.step < 0)
+    throw CheckpointError(file_, "malformed header: no particles, a negative wall count or a negative step");
   std::uintmax_t expected_size = blob_offset_;
   for (const ArrayRecord& array : arrays_) expected_size += array.bytes;
   std::error_code ec;

@@ -59,7 +59,8 @@ class CheckpointFile {
 
   const std::filesystem::path& file() const { return file_; }
   const RunCursor& cursor() const { return cursor_; }
-  Index particles() const { return particles_; }
+  Index particles() const { return particles_; }  // owned (fluid) particles
+  Index walls() const { return walls_; }          // wall particles after them
 
   // Fills `particles` and `rates`, whose arrays the caller has sized as the scene's models use
   // them: every array must be in the file with exactly that size, and the binary part must
@@ -74,7 +75,7 @@ class CheckpointFile {
   };
   std::filesystem::path file_;
   RunCursor cursor_;
-  Index particles_ = 0;
+  Index particles_ = 0, walls_ = 0;
   Real max_acceleration_ = 0;
   std::vector<ArrayRecord> arrays_;
   std::string blob_hash_;

@@ -1,8 +1,8 @@
 #pragma once
 // diagnostics.csv: one row per diagnostics step, columns
 // step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,
-// compressional_energy,thermal_energy,surface_energy,total_energy (= kinetic + compressional +
-// surface), every value
+// compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy (= kinetic +
+// compressional + surface + potential), every value
 // printed to round-trip precision. A write that fails is cut back to the last whole row
 // before the error is thrown, so the file never ends in a partial row.
 #include <cstdint>

@@ -69,11 +69,53 @@ class CellGrid {
   // a is (x_a - x_b) + s.
   template <class Fn>
   void for_each_stencil_cell(Index a, Fn&& fn) const {
-    const std::array<Index, Dim> ca = coords_of(cell_of_[static_cast<std::size_t>(a)]);
+    for_each_stencil_cell_of(coords_of(cell_of_[static_cast<std::size_t>(a)]), fn);
+  }
+
+  // The same for a point x that need not be one of the grid's particles (a wall particle
+  // looking for fluid neighbours in the fluid's grid, or the reverse): x wrapped into the
+  // domain on periodic axes; on an open axis it may lie outside the particles' extent, and only
+  // the grid's cells within one cell of it are visited (none when it is farther).
+  template <class Fn>
+  void for_each_stencil_cell_at(const Vec<Dim>& x, Fn&& fn) const {
+    std::array<Index, Dim> c{};
+    for (int k = 0; k < Dim; ++k) {
+      const Real cell = std::floor((x[k] - origin_[k]) / cell_size_[k]);
+      c[k] = domain_.periodic[k] ? std::clamp<Index>(static_cast<Index>(cell), 0, cells_[k] - 1)
+                                 : static_cast<Index>(std::clamp<Real>(cell, -2, static_cast<Real>(cells_[k]) + 1));
+    }
+    for_each_stencil_cell_of(c, fn);
+  }
+
+  // Calls fn(b, r_ab, r2) for every particle b of the grid with |r_ab|^2 < support^2 about the
+  // point x (as for_each_neighbour, with for_each_stencil_cell_at's rules for x).
+  template <class Fn>
+  void for_each_neighbour_of_point(const Vec<Dim>& x, std::span<const Vec<Dim>> positions, Fn&& fn) const {
+    const Real s2 = support_ * support_;
+    for_each_stencil_cell_at(x, [&](Index begin, Index end, const Vec<Dim>& s) {
+      for (Index b = begin; b < end; ++b) {
+        const Vec<Dim> r_ab = (x - positions[static_cast<std::size_t>(b)]) + s;
+        const Real r2 = r_ab.squaredNorm();
+        if (r2 < s2) fn(b, r_ab, r2);
+      }
+    });
+  }
+
+  Real support() const { return support_; }
+  const Domain<Dim>& domain() const { return domain_; }
+  Index num_cells() const { return num_cells_; }
+  const std::array<Index, Dim>& cells_per_axis() const { return cells_; }
+
+ private:
+  template <class Fn>
+  void for_each_stencil_cell_of(const std::array<Index, Dim>& ca, Fn&& fn) const {
     std::array<std::array<Index, 3>, Dim> nbr{};
     std::array<std::array<Real, 3>, Dim> shift{};
     std::array<int, Dim> count{};
-    for (int k = 0; k < Dim; ++k) count[k] = stencil_axis(k, ca[k], nbr[k], shift[k]);
+    for (int k = 0; k < Dim; ++k) {
+      count[k] = stencil_axis(k, ca[k], nbr[k], shift[k]);
+      if (count[k] == 0) return;  // a point beyond an open axis's cells
+    }
     std::array<int, Dim> i{};
     while (true) {
       Index cell = 0;
@@ -89,12 +131,6 @@ class CellGrid {
     }
   }
 
-  Real support() const { return support_; }
-  const Domain<Dim>& domain() const { return domain_; }
-  Index num_cells() const { return num_cells_; }
-  const std::array<Index, Dim>& cells_per_axis() const { return cells_; }
-
- private:
   // Periodic axes: floor(L / support) cells over the domain. Open axes: cells of size
   // support from the particles' minimum, enough to cover their maximum.
   void size_grid(std::span<const Vec<Dim>> positions) {

@@ -28,9 +28,12 @@ template <int Dim>
 class NeighbourList {
  public:
   // The pairs of particles 0 .. owned-1 with every particle the grid holds; the grid must have
-  // been built on these positions (and the particles reordered by it). The list reads
-  // `positions` again in for_each_pair: valid until they move.
-  void build(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index owned) {
+  // been built on these positions (and the particles reordered by it). With `walls`, also their
+  // pairs with the particles of that grid, built on positions[owned ..] (the wall particles,
+  // which follow the owned ones): a's fluid neighbours come first, then its wall neighbours. The
+  // list reads `positions` again in for_each_pair: valid until they move.
+  void build(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index owned,
+             const CellGrid<Dim>* walls = nullptr) {
     if (positions.size() > UINT32_MAX)
       throw std::length_error("NeighbourList: more than 2^32 - 1 particles in one list (split the domain)");
     support_ = grid.support();
@@ -52,7 +55,10 @@ class NeighbourList {
       std::size_t count = 0;
       for (Index a = begin; a < end; ++a) {
         block.start[static_cast<std::size_t>(a - begin)] = count;
-        count = append_pairs(grid, a, block.pairs, count);
+        count = append_pairs(a, 0, block.pairs, count, [&](auto&& fn) { grid.for_each_stencil_cell(a, fn); });
+        if (walls)
+          count = append_pairs(a, owned, block.pairs, count,
+                               [&](auto&& fn) { walls->for_each_stencil_cell_at(positions[static_cast<std::size_t>(a)], fn); });
       }
       block.start.back() = block.count = count;
       for (Index a = begin; a < end; ++a) {  // pointers only once the buffer stops growing
@@ -103,13 +109,17 @@ class NeighbourList {
     return code;
   }
 
-  // Writes a's pairs from pairs[count] on (growing the buffer when a cell's candidates might not
-  // fit) and returns the new end.
-  std::size_t append_pairs(const CellGrid<Dim>& grid, Index a, std::vector<Pair>& pairs, std::size_t count) const {
+  // Writes a's pairs with the particles of the stencil cells `stencil` visits (a grid's cells
+  // [begin, end) hold particles offset + begin .. offset + end - 1) from pairs[count] on (growing
+  // the buffer when a cell's candidates might not fit) and returns the new end.
+  template <class Stencil>
+  std::size_t append_pairs(Index a, Index offset, std::vector<Pair>& pairs, std::size_t count,
+                           Stencil&& stencil) const {
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
     const Real s2 = support_ * support_;
     const std::size_t first = count;
-    grid.for_each_stencil_cell(a, [&](Index begin, Index end, const Vec<Dim>& s) {
+    stencil([&](Index cell_begin, Index cell_end, const Vec<Dim>& s) {
+      const Index begin = cell_begin + offset, end = cell_end + offset;
       if (pairs.size() < count + static_cast<std::size_t>(end - begin))
         pairs.resize(2 * (count + static_cast<std::size_t>(end - begin)));
       const std::uint32_t image = image_of(s);

@@ -2,6 +2,7 @@
 // Particle storage: structure of arrays, physically reordered by cell for locality.
 // Every per-particle array is listed once in visit_arrays (see NamedArrays), so a reorder can never
 // forget one (the original id is kept in `id` for output).
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <tuple>
@@ -30,9 +31,13 @@ struct Particles : NamedArrays<Particles<Dim>> {
   std::vector<Vec<Dim>> position0, velocity0;
   std::vector<Real> density0, internal_energy0;
 
-  // Particles [0, owned) are this process's; [owned, size()) will hold halo copies once
-  // domain decomposition exists. Every loop that updates state runs over owned particles.
+  // Particles [0, owned) are this process's fluid; [owned, owned + walls) its fixed wall
+  // particles (Adami et al. 2012: they carry a pressure, density, velocity, colour and phase
+  // extrapolated from the fluid each evaluation, and are never integrated); [owned + walls,
+  // size()) will hold halo copies once domain decomposition exists. Every loop that updates
+  // state runs over owned particles.
   Index owned = 0;
+  Index walls = 0;
 
   Index size() const { return static_cast<Index>(id.size()); }
 
@@ -42,6 +47,7 @@ struct Particles : NamedArrays<Particles<Dim>> {
     position.resize(size); velocity.resize(size); mass.resize(size); density.resize(size);
     pressure.resize(size); color.resize(size); phase.resize(size); id.resize(size);
     owned = n;
+    walls = 0;
   }
 
   // Every per-particle array, optional ones included (empty when unused): see NamedArrays.
@@ -54,24 +60,28 @@ struct Particles : NamedArrays<Particles<Dim>> {
   }
 };
 
-// Reorders every array of `particles` so that new[i] = old[order[i]]. The scratch buffers
+// Reorders the range [offset, offset + order.size()) of every array of `particles`:
+// new[offset + i] = old[offset + order[i]]; the particles outside it keep their places (the owned
+// range is sorted every step, the walls once). The scratch buffers
 // persist between calls, so a reorder in the time loop allocates nothing after the first.
 template <int Dim>
 class ParticleReorderer {
  public:
-  void apply(Particles<Dim>& particles, std::span<const Index> order) {
-    particles.for_each_array([&](const char*, auto& array) { permute(array, order); });
+  void apply(Particles<Dim>& particles, std::span<const Index> order, std::size_t offset = 0) {
+    particles.for_each_array([&](const char*, auto& array) { permute(array, order, offset); });
   }
 
  private:
   template <class T>
-  void permute(std::vector<T>& array, std::span<const Index> order) {
+  void permute(std::vector<T>& array, std::span<const Index> order, std::size_t offset) {
     if (array.empty()) return;  // an optional array not in use
     auto& scratch = std::get<std::vector<T>>(scratch_);
     scratch.resize(array.size());
-    const std::size_t n = order.size();
+    const std::size_t n = order.size(), end = offset + n;
+    std::copy(array.begin(), array.begin() + static_cast<std::ptrdiff_t>(offset), scratch.begin());
 #pragma omp parallel for schedule(static) if (n >= parallel_copy_from)
-    for (std::size_t i = 0; i < n; ++i) scratch[i] = array[static_cast<std::size_t>(order[i])];
+    for (std::size_t i = 0; i < n; ++i) scratch[offset + i] = array[offset + static_cast<std::size_t>(order[i])];
+    std::copy(array.begin() + static_cast<std::ptrdiff_t>(end), array.end(), scratch.begin() + static_cast<std::ptrdiff_t>(end));
     array.swap(scratch);
   }
 

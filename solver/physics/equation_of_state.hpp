@@ -17,6 +17,13 @@ inline Real tait_pressure(Real rho, Real rho0, Real c, Real gamma) {
   return c * c * rho0 / gamma * (std::pow(rho / rho0, gamma) - 1);
 }
 
+// Their inverses, the density at pressure p (the wall particles' density, Adami et al. 2012 Eq. 28):
+// rho0 + p / c^2 and rho0 (1 + gamma p / (c^2 rho0))^(1/gamma) (NaN below the Tait EOS's p(0)).
+inline Real isothermal_density(Real p, Real rho0, Real c) { return rho0 + p / (c * c); }
+inline Real tait_density(Real p, Real rho0, Real c, Real gamma) {
+  return rho0 * std::pow(1 + gamma * p / (c * c * rho0), 1 / gamma);
+}
+
 // Isothermal compressional energy per unit mass (FORMULATION.md §2): c^2 [ln(rho/rho0) + rho0/rho - 1].
 inline Real isothermal_compressional_energy(Real rho, Real rho0, Real c) {
   return c * c * (std::log(rho / rho0) + rho0 / rho - 1);
@@ -37,6 +44,10 @@ struct EquationOfState {
     const auto p = static_cast<std::size_t>(phase);
     return type == EosType::isothermal ? isothermal_pressure(rho, rho0[p], c[p])
                                        : tait_pressure(rho, rho0[p], c[p], gamma[p]);
+  }
+  Real density(int phase, Real p) const {
+    const auto k = static_cast<std::size_t>(phase);
+    return type == EosType::isothermal ? isothermal_density(p, rho0[k], c[k]) : tait_density(p, rho0[k], c[k], gamma[k]);
   }
   Real compressional_energy(int phase, Real rho) const {
     const auto p = static_cast<std::size_t>(phase);

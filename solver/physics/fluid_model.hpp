@@ -2,8 +2,8 @@
 // Weakly compressible flow (FORMULATION.md §2) assembled from a scene's choices: density by
 // summation or continuity, an EOS per phase, the pressure force in the symmetric or p/rho^2
 // form, a viscosity model or none, XSPH, particle shifting and the thermal energy equation only
-// when asked for, and a surface-tension model (FORMULATION.md §4) with the interface geometry
-// it needs.
+// when asked for, a surface-tension model (FORMULATION.md §4) with the interface geometry
+// it needs, gravity, and wall particles when the scene has walls.
 // evaluate() computes the rates at the current state; a term that is not selected runs no
 // loop and owns no array.
 #include <string>
@@ -11,6 +11,7 @@
 
 #include "interface/interface_fields.hpp"
 #include "surface_tension/surface_tension.hpp"
+#include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/equation_of_state.hpp"
@@ -63,12 +64,17 @@ class FluidModel {
   // Sizes the rate arrays and the particles' optional arrays this model uses.
   void allocate(Particles<Dim>& particles, Rates<Dim>& rates) const;
 
-  // Density (summation), pressure (EOS) and every selected rate at the current state, over the
-  // pairs of `neighbours` (built on the current, cell-sorted positions with support()).
-  void evaluate(Particles<Dim>& particles, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates, StageTimers& timers) const;
+  // Density (summation), pressure (EOS), the wall particles' state (physics/wall_boundary.hpp)
+  // and every selected rate at the current state, over the pairs of `neighbours` (built on the
+  // current, cell-sorted positions with support()). `fluid_grid`, the grid the owned particles
+  // were sorted by, is needed only when there are wall particles.
+  void evaluate(Particles<Dim>& particles, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates, StageTimers& timers,
+                const CellGrid<Dim>* fluid_grid = nullptr) const;
 
   // Sum of m u(rho) over owned particles (storage order).
   Real compressional_energy(const Particles<Dim>& particles) const;
+  // -sum m g . x over owned particles (0 without gravity).
+  Real potential_energy(const Particles<Dim>& particles) const;
   // sigma sum V |n| from the last evaluation's geometry (0 without surface tension).
   Real surface_energy(const Particles<Dim>& particles, const Rates<Dim>& rates) const;
 
@@ -78,6 +84,7 @@ class FluidModel {
   EquationOfState eos_;
   KernelType kernel_;
   Real h_, support_, c_max_ = 0, nu_max_ = 0;
+  Vec<Dim> gravity_ = Vec<Dim>::Zero();
   std::vector<Real> mu_, c_;  // per phase
 };
 

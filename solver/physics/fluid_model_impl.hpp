@@ -2,6 +2,7 @@
 // Definitions of FluidModel<Dim>, instantiated once per dimension (fluid_model_2d.cpp,
 // fluid_model_3d.cpp). The force sweep is templated on kernel, pressure form, viscosity model
 // and density form: the scene's run-time choices are dispatched once per evaluation.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -12,6 +13,7 @@
 #include "physics/pair_terms.hpp"
 #include "interface/interface_geometry.hpp"
 #include "physics/sweep.hpp"
+#include "physics/wall_boundary.hpp"
 #include "surface_tension/surface_tension.hpp"
 #include "surface_tension/surface_tension_pairs.hpp"
 
@@ -166,6 +168,7 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelE
     c_max_ = std::max(c_max_, phase.c);
     if (scene_.physics.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
   }
+  for (int k = 0; k < Dim; ++k) gravity_[k] = scene.physics.gravity[static_cast<std::size_t>(k)];
   support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
   if (has_surface_tension()) support_ = std::max(support_, interface_support(scene));
 }
@@ -201,7 +204,8 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
 
 template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
-                               StageTimers& timers) const {
+                               StageTimers& timers, const CellGrid<Dim>* fluid_grid) const {
+  if (p.walls > 0 && !fluid_grid) throw std::invalid_argument("FluidModel::evaluate: wall particles need the fluid's grid");
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, neighbours, p); });
@@ -213,9 +217,15 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
         p.pressure[s] = eos_.pressure(p.phase[s], p.density[s]);
       });
     });
+    if (p.walls > 0)
+      timers.time("walls", [&] { update_wall_particles(kernel, *fluid_grid, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
     const SurfaceTensionInputs<Dim> st_inputs{p, neighbours, rates.interface, scene_, scene_.physics.surface_tension.sigma};
     if (surface_tension_ && surface_tension_->force_pressure)
-      timers.time("surface_tension", [&] { surface_tension_->force_pressure(st_inputs, rates.force_pressure); });
+      timers.time("surface_tension", [&] {
+        surface_tension_->force_pressure(st_inputs, rates.force_pressure);
+        const auto walls = p.pressure.begin() + p.owned;  // walls feel p: no interface reaches them
+        std::copy(walls, walls + p.walls, rates.force_pressure.begin() + p.owned);
+      });
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
                                                                           : std::span<const Real>(rates.force_pressure);
@@ -234,9 +244,21 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     if (surface_tension_)
       timers.time("surface_tension", [&] { surface_tension_->add_acceleration(st_inputs, rates.acceleration); });
   });
+  const bool gravity = scene_.physics.has_gravity();
   Real a_max = 0;  // a fixed-order reduction
-  for (Index a = 0; a < p.owned; ++a) a_max = std::max(a_max, rates.acceleration[static_cast<std::size_t>(a)].norm());
+  for (Index a = 0; a < p.owned; ++a) {
+    Vec<Dim>& acc = rates.acceleration[static_cast<std::size_t>(a)];
+    if (gravity) acc += gravity_;  // the body force
+    a_max = std::max(a_max, acc.norm());
+  }
   rates.max_acceleration = a_max;
+}
+
+template <int Dim>
+Real FluidModel<Dim>::potential_energy(const Particles<Dim>& p) const {
+  Real energy = 0;
+  for (Index a = 0; a < p.owned; ++a) energy -= p.mass[static_cast<std::size_t>(a)] * gravity_.dot(p.position[static_cast<std::size_t>(a)]);
+  return energy;
 }
 
 template <int Dim>

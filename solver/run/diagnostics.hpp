@@ -21,7 +21,8 @@ struct Diagnostics {
   Real compressional_energy = 0;  // sum m u(rho), u the EOS's compressional energy per unit mass
   Real thermal_energy = 0;        // sum m u_thermal (0 unless the thermal energy equation is on)
   Real surface_energy = 0;        // sigma sum V delta_s (0 without surface tension)
-  Real total_energy() const { return kinetic_energy + compressional_energy + surface_energy; }
+  Real potential_energy = 0;      // -sum m g . x (0 without gravity)
+  Real total_energy() const { return kinetic_energy + compressional_energy + surface_energy + potential_energy; }
 };
 
 template <int Dim>

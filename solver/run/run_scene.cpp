@@ -61,7 +61,7 @@ CheckpointFile open_restart(const std::filesystem::path& file, const SceneConfig
 template <int Dim>
 Simulation<Dim> make_simulation(const SceneConfig& scene, const std::optional<CheckpointFile>& checkpoint) {
   if (!checkpoint) return Simulation<Dim>(scene, make_particles<Dim>(scene));
-  return Simulation<Dim>(scene, checkpoint->particles(),
+  return Simulation<Dim>(scene, checkpoint->particles(), checkpoint->walls(),
                          [&](Particles<Dim>& particles, Rates<Dim>& rates) { checkpoint->read_arrays(particles, rates); });
 }
 

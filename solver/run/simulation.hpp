@@ -31,17 +31,21 @@ class Simulation {
     particles_ = std::move(particles);
     for (auto& x : particles_.position) x = domain_.wrap(x);
     allocate_state();
+    sort_walls();
     evaluate();
   }
 
-  // Continues a run from a saved state (a checkpoint): sizes the arrays of n particles as the
+  // Continues a run from a saved state (a checkpoint): sizes the arrays of the owned and wall particles as the
   // scene's models use them, lets `restore(particles, rates)` fill them, and evaluates nothing:
   // the saved rates are those the next step starts from.
   template <class Restore>
-  Simulation(const SceneConfig& scene, Index n, Restore&& restore) : Simulation(scene, nullptr) {
-    particles_.resize(n);
+  Simulation(const SceneConfig& scene, Index owned, Index walls, Restore&& restore) : Simulation(scene, nullptr) {
+    particles_.resize(owned + walls);
+    particles_.owned = owned;
+    particles_.walls = walls;
     allocate_state();
     restore(particles_, rates_);
+    sort_walls();  // the saved walls are in this order already: the sort only rebuilds their grid
   }
 
   const Particles<Dim>& particles() const { return particles_; }
@@ -67,6 +71,7 @@ class Simulation {
     Diagnostics d = compute_diagnostics(particles_);
     d.compressional_energy = model_.compressional_energy(particles_);
     d.surface_energy = model_.surface_energy(particles_, rates_);
+    d.potential_energy = model_.potential_energy(particles_);
     if (!particles_.internal_energy.empty())
       for (Index a = 0; a < particles_.owned; ++a)
         d.thermal_energy += particles_.mass[static_cast<std::size_t>(a)] * particles_.internal_energy[static_cast<std::size_t>(a)];
@@ -74,17 +79,29 @@ class Simulation {
   }
 
  private:
+  // Sorts the owned particles by cell (the walls keep their once-sorted order), lists the pairs
+  // and evaluates the rates.
   void evaluate() {
-    timers_.time("grid_build", [&] { reorder_.apply(particles_, grid_.build(particles_.position)); });
-    timers_.time("neighbour_list", [&] { neighbours_.build(grid_, particles_.position, particles_.owned); });
-    model_.evaluate(particles_, neighbours_, rates_, timers_);
+    const std::span<const Vec<Dim>> owned(particles_.position.data(), static_cast<std::size_t>(particles_.owned));
+    timers_.time("grid_build", [&] { reorder_.apply(particles_, grid_.build(owned)); });
+    const CellGrid<Dim>* walls = particles_.walls > 0 ? &wall_grid_ : nullptr;
+    timers_.time("neighbour_list", [&] { neighbours_.build(grid_, particles_.position, particles_.owned, walls); });
+    model_.evaluate(particles_, neighbours_, rates_, timers_, &grid_);
+  }
+
+  // The wall particles never move: sorted by cell once, into their own grid.
+  void sort_walls() {
+    if (particles_.walls == 0) return;
+    const std::span<const Vec<Dim>> walls(particles_.position.data() + particles_.owned, static_cast<std::size_t>(particles_.walls));
+    reorder_.apply(particles_, wall_grid_.build(walls), static_cast<std::size_t>(particles_.owned));
   }
 
   Simulation(const SceneConfig& scene, const SurfaceTensionModelEntry<Dim>* surface_tension)
       : integrator_(scene.time.integrator),
         domain_(make_domain<Dim>(scene)),
         model_(scene, surface_tension),
-        grid_(domain_, model_.support()) {}
+        grid_(domain_, model_.support()),
+        wall_grid_(domain_, model_.support()) {}
 
   // The rate arrays and the optional particle arrays the models and the integrator use.
   void allocate_state() {
@@ -175,7 +192,8 @@ class Simulation {
   IntegratorType integrator_;
   Domain<Dim> domain_;
   FluidModel<Dim> model_;
-  CellGrid<Dim> grid_;
+  CellGrid<Dim> grid_;       // the owned particles', rebuilt every evaluation
+  CellGrid<Dim> wall_grid_;  // the wall particles', built once
   NeighbourList<Dim> neighbours_;
   Particles<Dim> particles_;
   ParticleReorderer<Dim> reorder_;

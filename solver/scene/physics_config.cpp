@@ -1,5 +1,7 @@
 #include "scene/physics_config.hpp"
 
+#include <cmath>
+
 #include "scene/scene_config.hpp"
 #include "scene/value_checks.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -29,6 +31,14 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
   physics.shifting = non_negative(doc, "physics.shifting", 0);
   checked(doc, "physics.shifting", physics.shifting, physics.shifting <= 10, "must be <= 10 (Skillen et al. use 1 to 6)");
   physics.thermal_energy = doc.get_or<bool>("physics.thermal_energy", false);
+  physics.gravity = per_axis<Real>(doc, "physics.gravity", config.dim, std::vector<Real>(config.dim, 0));
+  for (int k = 0; k < config.dim; ++k) {
+    if (!std::isfinite(physics.gravity[k])) doc.fail("physics.gravity", "must be finite on every axis");
+    if (physics.gravity[k] != 0 && config.periodic[k])
+      doc.fail("physics.gravity", "has a component along periodic axis " + std::to_string(k) +
+                                      ": a periodic column has no hydrostatic balance and no potential energy (bound "
+                                      "that axis with walls, [domain] walls)");
+  }
 
   SurfaceTensionConfig& st = physics.surface_tension;
   const std::string model = doc.get_or<std::string>("physics.surface_tension.model", "none");

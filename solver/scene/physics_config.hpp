@@ -1,6 +1,8 @@
 #pragma once
 // Flow-physics choices of a scene (FORMULATION.md §2, §5): [physics] and the [time] keys of
 // the integrator. Each term is selectable and absent from the step when not selected.
+#include <array>
+
 #include "core/types.hpp"
 
 namespace sphst {
@@ -43,6 +45,8 @@ struct PhysicsConfig {
   Real shifting = 0;            // particle-shifting coefficient A (Skillen et al. 2013), 0 = off
   bool thermal_energy = false;  // evolve u by R 2.19 (only when asked for)
   SurfaceTensionConfig surface_tension;
+  std::array<Real, 3> gravity{};  // body force per unit mass (unused components 0); zero = off
+  bool has_gravity() const { return gravity[0] != 0 || gravity[1] != 0 || gravity[2] != 0; }
 };
 
 struct TimeIntegrationConfig {

@@ -18,6 +18,10 @@ void read_domain(SceneDocument& doc, SceneConfig& config) {
   config.domain_max = per_axis<Real>(doc, "domain.max", config.dim);
   check_ordered(doc, "domain.max", config.domain_min, config.domain_max, config.dim);
   config.periodic = per_axis<bool>(doc, "domain.periodic", config.dim, std::vector<bool>(config.dim, false));
+  config.walls = per_axis<bool>(doc, "domain.walls", config.dim, std::vector<bool>(config.dim, false));
+  for (int k = 0; k < config.dim; ++k)
+    if (config.walls[k] && config.periodic[k])
+      doc.fail("domain.walls", "axis " + std::to_string(k) + " is periodic: walls bound an open axis only");
 }
 
 void read_discretization(SceneDocument& doc, SceneConfig& config) {
@@ -91,6 +95,9 @@ void read_particles(SceneDocument& doc, SceneConfig& config) {
 }
 
 void read_initial(SceneDocument& doc, SceneConfig& config) {
+  config.initial_hydrostatic = doc.get_or<bool>("initial.hydrostatic", false);
+  if (config.initial_hydrostatic && config.particle_file)
+    doc.fail("initial.hydrostatic", "needs a lattice fill (the layers are the fill's regions, not a particle file's phases)");
   InitialVelocityConfig& velocity = config.initial_velocity;
   const std::string type = doc.get_or<std::string>("initial.velocity.type", "zero");
   if (type == "zero") {
@@ -152,6 +159,11 @@ SceneConfig read_scene_config(SceneDocument& doc) {
   read_initial(doc, config);
   read_time(doc, config);
   read_physics_config(doc, config);
+  if (config.initial_hydrostatic) {
+    int axes = 0;
+    for (int k = 0; k < config.dim; ++k) axes += config.physics.gravity[static_cast<std::size_t>(k)] != 0;
+    if (axes != 1) doc.fail("initial.hydrostatic", "needs gravity along exactly one axis ([physics] gravity)");
+  }
   read_output(doc, config);
   doc.check_all_consumed();
   return config;

@@ -54,6 +54,7 @@ struct SceneConfig {
   // [domain]
   std::array<Real, 3> domain_min{}, domain_max{};  // unused components 0
   std::array<bool, 3> periodic{};                  // unused components false
+  std::array<bool, 3> walls{};  // fixed wall layers just outside min and max on this (non-periodic) axis
 
   // [discretization]
   Real dx = 0;  // initial particle spacing (> 0)
@@ -68,6 +69,7 @@ struct SceneConfig {
   std::vector<RegionConfig> regions;
 
   InitialVelocityConfig initial_velocity;  // [initial] velocity
+  bool initial_hydrostatic = false;  // [initial] hydrostatic: density and pressure at rest under gravity (setup/hydrostatic_pressure.hpp)
 
   // [time]
   Real t_end = 0;          // > 0
