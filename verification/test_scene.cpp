@@ -316,7 +316,7 @@ TEST_F(SceneTest, BadRegion) {
 TEST_F(SceneTest, ParticleFileAndRegionsTogether) {
   write("x,y\n", "particles.csv");
   expect_error(replaced(flat_interface, "fill_phase = 0", "file = \"particles.csv\""), "particles",
-               "give either file or a lattice fill (fill_phase, [[particles.region]]), not both");
+               "give either file or a lattice fill (fill_phase, [[particles.region]], interface_wave), not both");
 }
 
 TEST_F(SceneTest, MissingParticleFile) {

@@ -1,6 +1,7 @@
 #include "scene/scene_config.hpp"
 
 #include "scene/value_checks.hpp"
+#include "setup/interface_wave_displacement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,11 +76,47 @@ RegionConfig read_region(SceneDocument& doc, const std::string& table, const Sce
   return region;
 }
 
+// [particles.interface_wave] (scene_config.hpp: InterfaceWaveConfig).
+InterfaceWaveConfig read_interface_wave(SceneDocument& doc, const SceneConfig& config) {
+  const std::string table = "particles.interface_wave";
+  InterfaceWaveConfig wave;
+  wave.normal_axis = integer_in(doc, key_in(table, "normal_axis"), 0, config.dim - 1);
+  wave.along_axis = integer_in(doc, key_in(table, "along_axis"), 0, config.dim - 1);
+  if (wave.along_axis == wave.normal_axis) doc.fail(key_in(table, "along_axis"), "must differ from normal_axis");
+  const int n = wave.normal_axis, x = wave.along_axis;
+  wave.wavelength = positive(doc, key_in(table, "wavelength"));
+  wave.extent = positive(doc, key_in(table, "extent"));
+  wave.level = doc.get<Real>(key_in(table, "level"));
+  const Real lo = config.domain_min[n], hi = config.domain_max[n];
+  checked(doc, key_in(table, "level"), wave.level, lo < wave.level && wave.level < hi,
+          "must lie inside the domain on the normal axis (" + to_text(lo) + " .. " + to_text(hi) + ")");
+  if (config.periodic[n])
+    checked(doc, key_in(table, "extent"), wave.extent, 2 * wave.extent <= hi - lo,
+            "must be at most half the periodic length " + to_text(hi - lo) + " of the normal axis (else the "
+            "displaced zone overlaps its own periodic image)");
+  else
+    checked(doc, key_in(table, "extent"), wave.extent, lo <= wave.level - wave.extent && wave.level + wave.extent <= hi,
+            "must keep level -+ extent inside the (non-periodic) normal axis " + to_text(lo) + " .. " + to_text(hi));
+  if (config.periodic[x]) {
+    const Real waves = (config.domain_max[x] - config.domain_min[x]) / wave.wavelength;
+    checked(doc, key_in(table, "wavelength"), wave.wavelength, std::abs(waves - std::round(waves)) <= 1e-9 * waves,
+            "must divide the periodic length " + to_text(config.domain_max[x] - config.domain_min[x]) +
+                " of the along axis a whole number of times");
+  }
+  wave.amplitude = doc.get<Real>(key_in(table, "amplitude"));
+  const Real bound = interface_wave_gradient_bound(wave.amplitude, wave.wavelength, wave.extent);
+  checked(doc, key_in(table, "amplitude"), wave.amplitude, std::isfinite(wave.amplitude) && bound < 1,
+          "is too large: the displacement gradient's bound |a| sqrt(k^2 + 4.5/d^2 + 36/(k d^2)^2) = " + to_text(bound) +
+              " must be < 1 for a one-to-one mapping (particles must not cross)");
+  return wave;
+}
+
 void read_particles(SceneDocument& doc, SceneConfig& config) {
   const std::size_t region_count = doc.table_array_size("particles.region");
   if (doc.has("particles.file")) {
-    if (region_count > 0 || doc.has("particles.fill_phase"))
-      doc.fail("particles", "give either file or a lattice fill (fill_phase, [[particles.region]]), not both");
+    if (region_count > 0 || doc.has("particles.fill_phase") || doc.has("particles.interface_wave"))
+      doc.fail("particles", "give either file or a lattice fill (fill_phase, [[particles.region]], interface_wave), "
+                            "not both");
     const std::filesystem::path file = doc.folder() / doc.get<std::string>("particles.file");
     if (!std::filesystem::is_regular_file(file)) doc.fail("particles.file", "file not found: " + file.string());
     config.particle_file = file;
@@ -88,6 +125,7 @@ void read_particles(SceneDocument& doc, SceneConfig& config) {
   config.fill_phase = phase_index(doc, "particles.fill_phase", config, 0);
   for (std::size_t i = 0; i < region_count; ++i)
     config.regions.push_back(read_region(doc, "particles.region." + std::to_string(i), config));
+  if (doc.has("particles.interface_wave")) config.interface_wave = read_interface_wave(doc, config);
 }
 
 void read_initial(SceneDocument& doc, SceneConfig& config) {

@@ -37,6 +37,15 @@ struct RegionConfig {
   Real radius = 0;                   // ... and radius (> 0); inside means |x - centre| < radius
 };
 
+// [particles.interface_wave]: the lattice (after its phases are assigned) displaced so that the
+// flat interface at `level` becomes level + amplitude sin(2 pi x / wavelength), x the coordinate
+// along `along_axis`; points farther than `extent` from the level do not move; masses scaled by
+// the mapping's Jacobian (setup/interface_wave_displacement.hpp).
+struct InterfaceWaveConfig {
+  int normal_axis = 1, along_axis = 0;
+  Real level = 0, amplitude = 0, wavelength = 0, extent = 0;
+};
+
 struct InitialVelocityConfig {
   enum class Type { zero, random, file, oscillating_rod };
   Type type = Type::zero;  // file: velocities from the particle CSV's u,v[,w] columns
@@ -65,6 +74,7 @@ struct SceneConfig {
   std::optional<std::filesystem::path> particle_file;  // resolved against the scene's folder
   int fill_phase = 0;                                  // lattice points in no region
   std::vector<RegionConfig> regions;
+  std::optional<InterfaceWaveConfig> interface_wave;   // lattice fill only
 
   InitialVelocityConfig initial_velocity;  // [initial] velocity
 

@@ -1,7 +1,8 @@
 #pragma once
-// Builds the solver's particles from a scene: lattice fill or CSV file, masses
-// m = rho0 dx^d (or rho0 * volume from the file), density rho0, pressure 0, colour from the
-// phase, and the initial velocities. Original ids follow the generation (or file) order.
+// Builds the solver's particles from a scene: lattice fill (displaced by the interface wave when
+// the scene has one) or CSV file, masses m = rho0 dx^d (rho0 * volume from the file; rho0 dx^d J
+// with the wave, J its Jacobian), density rho0, pressure 0, colour from the phase, and the
+// initial velocities. Original ids follow the generation (or file) order.
 #include "particles/particles.hpp"
 #include "scene/scene_config.hpp"
 
