@@ -68,6 +68,8 @@ STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c,
           ["{dir}", "--base-h", "--kernel", "quintic", "--mu", "0.001"], inputs=STATIC_SCENE, section="static_interface"),
     Study("static_interface_shift", "static_interface", "static_interface_study",
           ["{dir}", "--base-h", "--kernel", "quintic", "--shifting", "2"], inputs=STATIC_SCENE, section="static_interface"),
+    Study("capillary_wave", "capillary_wave", "capillary_wave_study", ["{dir}"], ["{dir}", "--quick"],
+          inputs=("scenes/capillary_wave/capillary_wave.toml",), section="capillary_wave"),
     Study("geometry_convergence", "geometry_convergence_full", "geometry_convergence",
           ["--subset", "full", "--threads", "1", "--out", "{dir}"], ["--subset", "fast", "--threads", "1", "--out", "{dir}"],
           quick_record="geometry_convergence_fast", section="geometry"),
@@ -334,6 +336,7 @@ def main():
     run_section("plot_geometry_convergence.py", [section_dirs["geometry"][0], out])
     run_section("static_interface_report.py", [out] + section_dirs["static_interface"])
     run_section("morris_report.py", [out] + section_dirs["morris"])
+    run_section("capillary_wave_report.py", [out] + section_dirs["capillary_wave"])
     accuracy_cost = accuracy_cost_section(out, section_dirs)
     stability = stability_section(out, section_dirs.get("stability", []))
     speed_precision = speed_precision_section(out)
@@ -350,6 +353,7 @@ def main():
           "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
     md += ["", (out / "morris.md").read_text(), ""]
+    md += [(out / "capillary_wave.md").read_text(), ""]
     md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
            "![energy](static_interface_energy.png)", ""]
     md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]

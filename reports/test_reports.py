@@ -2,7 +2,8 @@
 record's keys, selections, the tolerance gate, refusing a folder without a record),
 make_report's reuse rule (a result is reused only when complete, of the same command and newer
 than the program) and provenance table, and accuracy_cost's pure functions (Pareto front, the
-cheapest configuration at a target error, convergence). Run: /usr/bin/python3 -m unittest reports/test_reports.py
+cheapest configuration at a target error, convergence), and the capillary-wave section (orders,
+non-convergence). Run: /usr/bin/python3 -m unittest reports/test_reports.py
 """
 import json
 import os
@@ -202,3 +203,25 @@ class Provenance(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class CapillaryWaveSection(unittest.TestCase):
+    """capillary_wave_report.section on made-up summaries: the observed order between resolutions, runs to
+    different end times kept apart, and a plain sentence when a model's error does not fall."""
+
+    def test_orders_and_a_model_that_does_not_converge(self):
+        import capillary_wave_report
+        def row(model, n, rms, t_end=1.0):
+            return ({"label": f"capillary_wave_{model}_quintic_hdx1.5_n{n}", "model": model, "resolution": str(n),
+                     "t_end": str(t_end), "status": "ok", "rms_error": str(rms), "amplitude_t0_error": "1e-4",
+                     "trough_time": "", "steps": "10", "wall_seconds": "1", "sigma": "1", "nu": "0.0182574",
+                     "a0": "0.01", "rms_doubled_sigma": "0.5"}, [])
+        runs = {(r[0]["label"], float(r[0]["t_end"])): r for r in
+                [row("csf", 32, 0.16), row("csf", 64, 0.04), row("stress", 32, 0.5), row("stress", 64, 0.8),
+                 row("csf", 32, 0.2, t_end=2.0)]}
+        md, _ = capillary_wave_report.section(runs)
+        text = "\n".join(md)
+        self.assertIn("| csf | 1 | 64 | 0.0400 | 2.00 |", text)  # log2(0.16 / 0.04)
+        self.assertIn("csf (to t = 1): rms error 0.1600, 0.0400 at 32, 64 per wavelength, converging (orders 2.00)", text)
+        self.assertIn("stress (to t = 1): rms error 0.5000, 0.8000 at 32, 64 per wavelength: does NOT converge", text)
+        self.assertIn("csf (to t = 2): rms error 0.2000 at 32 per wavelength only", text)

@@ -1,0 +1,180 @@
+#!/usr/bin/python3
+"""The capillary wave against Prosperetti (1981) (FORMULATION.md §6.6, §7).
+
+    capillary_wave_report.py OUT_DIR STUDY_DIR [STUDY_DIR ...]
+
+Reads capillary_wave_summary.csv and capillary_wave_series.csv (or gzipped copies) of the study
+folders `capillary_wave_study` wrote; a run is its label and end time (runs to different end times
+are tabulated apart: their rms errors cover different intervals); when one appears in more than
+one folder the later folder wins. Writes OUT_DIR/capillary_wave.md (the section "Capillary wave against Prosperetti
+(1981)": rms error per model and resolution, observed orders, first trough, run times, findings)
+and OUT_DIR/capillary_wave.png (a(t)/a0 of every run against Prosperetti's curve from
+reference/analytic.py and the inviscid cos(omega0 t)). The errors are the study's (computed in
+C++ against reference/data/prosperetti_capillary_wave.csv, the tabulated Prosperetti solution).
+"""
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
+from analytic import prosperetti_amplitude  # noqa: E402
+from study_io import read_rows, table_path  # noqa: E402
+
+MODELS = ("csf", "singularity_free", "stress")
+
+
+def read_runs(folders):
+    """{(label, t_end): (summary row, [series rows])}, the later folder winning."""
+    runs = {}
+    for folder in map(pathlib.Path, folders):
+        if not table_path(folder / "capillary_wave_summary.csv"):
+            continue
+        series = {}
+        if table_path(folder / "capillary_wave_series.csv"):
+            for row in read_rows(folder / "capillary_wave_series.csv"):
+                series.setdefault(row["label"], []).append(row)
+        for row in read_rows(folder / "capillary_wave_summary.csv"):
+            runs[(row["label"], float(row["t_end"]))] = (row, series.get(row["label"], []))
+    return runs
+
+
+def observed_orders(errors):
+    """[(n_coarse, n_fine, order)] between successive resolutions of one model: log2 of the error ratio
+    (the resolutions double)."""
+    ns = sorted(errors)
+    return [(a, b, math.log(errors[a] / errors[b]) / math.log(b / a)) for a, b in zip(ns, ns[1:])
+            if errors[a] > 0 and errors[b] > 0]
+
+
+def by_model(runs):
+    """{(model, t_end): {resolution: summary row}} of the runs that did not blow up, and the blown-up rows."""
+    table, blown = {}, []
+    for row, _ in runs.values():
+        if row["status"] != "ok":
+            blown.append(row)
+            continue
+        table.setdefault((row["model"], float(row["t_end"])), {})[int(row["resolution"])] = row
+    return table, blown
+
+
+def parameters(row):
+    return dict(k=2 * math.pi, sigma=float(row["sigma"]), rho_upper=1.0, rho_lower=1.0, nu=float(row["nu"]))
+
+
+def box_error_floor(row, t_end):
+    """rms of a_ref(sigma / coth(pi)) - a_ref(sigma) over [0, t_end]: the doubly periodic box's band
+    oscillates in its varicose mode, whose inviscid omega^2 is sigma k^3 / ((rho_1 + rho_2) coth(k d)),
+    d = lambda / 2 (each fluid's layer between symmetry planes): an estimate of the error no resolution removes."""
+    p = parameters(row)
+    t = np.linspace(0, t_end, 2001)
+    shifted = dict(p, sigma=p["sigma"] / (1 / math.tanh(math.pi)))
+    return float(np.sqrt(np.mean((prosperetti_amplitude(t, 1.0, **shifted) - prosperetti_amplitude(t, 1.0, **p)) ** 2)))
+
+
+def section(runs):
+    table, blown = by_model(runs)
+    md = ["## Capillary wave against Prosperetti (1981)", ""]
+    if not table:
+        return md + ["No complete capillary-wave run.", ""], []
+    any_row = next(iter(next(iter(table.values())).values()))
+    p = parameters(any_row)
+    omega0 = math.sqrt(p["sigma"] * p["k"] ** 3 / 2)
+    ends = sorted({t for _, t in table})
+    md += [f"`capillary_wave_study` (scenes/capillary_wave/capillary_wave.toml, FORMULATION.md §6.6): a0 = "
+           f"{float(any_row['a0'])} (a0 k = {float(any_row['a0']) * p['k']:.3f}), lambda = 1, sigma = {p['sigma']}, rho = 1 "
+           f"in both fluids, nu = {p['nu']:.5f} (Laplace number {1 / p['nu'] ** 2:.0f}), c = 10, quintic hdx 1.5, "
+           f"omega0 = {omega0:.3f}, runs to t = {', '.join(f'{t:g}' for t in ends)}. The amplitude is the first sine mode of the band's indicator, "
+           "(2/L) sum V sin(kx); the error is the rms over the samples of (a - a_Prosperetti) / a0 (reference/analytic.py, "
+           "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log2 of the error ratio of successive "
+           "resolutions.", "",
+           "| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | steps "
+           "| wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    findings = []
+    rank = {m: i for i, m in enumerate(MODELS)}
+    for model, t_end in sorted(table, key=lambda key: (key[1], rank.get(key[0], len(MODELS)), key[0])):
+        rows = table[(model, t_end)]
+        errors = {n: float(r["rms_error"]) for n, r in rows.items()}
+        orders = {b: order for _, b, order in observed_orders(errors)}
+        for n in sorted(rows):
+            r = rows[n]
+            trough = f"{float(r['trough_time']):.4f} ({float(r['trough_time_ref']):.4f})" if r["trough_time"] else "-"
+            depth = f"{float(r['trough_amplitude']):.4f} ({float(r['trough_amplitude_ref']):.4f})" if r["trough_time"] else "-"
+            order = f"{orders[n]:.2f}" if n in orders else ""
+            md.append(f"| {model} | {t_end:g} | {n} | {errors[n]:.4f} | {order} | {float(r['amplitude_t0_error']):+.1e} | {trough} | "
+                      f"{depth} | {r['steps']} | {float(r['wall_seconds']):.0f} |")
+        ns = sorted(errors)
+        falling = all(errors[a] > errors[b] for a, b in zip(ns, ns[1:]))
+        text = ", ".join(f"{errors[n]:.4f}" for n in ns)
+        if len(ns) < 2:
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {ns[0]} per wavelength only (no order).")
+        elif falling:
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {', '.join(map(str, ns))} per wavelength, "
+                            "converging "
+                            f"(orders {', '.join(f'{o:.2f}' for o in orders.values())}).")
+        else:
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {', '.join(map(str, ns))} per wavelength: "
+                            "does NOT converge "
+                            "monotonically towards Prosperetti's solution.")
+    for t_end in ends:
+        row = next(iter(next(rows for key, rows in table.items() if key[1] == t_end).values()))
+        findings.append(f"To t = {t_end:g}: the periodic box's own error (the band's varicose mode, omega^2 lowered by coth(pi) "
+                        f"= 1.0037 against infinitely deep fluids; irrotational estimate) is rms {box_error_floor(row, t_end):.4f} "
+                        f"of a0, a floor no resolution removes; a factor-2 error in sigma would move Prosperetti's curve by rms "
+                        f"{float(row['rms_doubled_sigma']):.3f} of a0.")
+    findings += [f"{r['label']} blew up at t = {float(r['t_final']):.3f}." for r in blown]
+    md += ["", "![capillary wave](capillary_wave.png)", "", "### What the numbers say", ""] + [f"- {f}" for f in findings]
+    return md + [""], table
+
+
+def plot(runs, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    keyed, _ = by_model(runs)
+    table = {}  # per model the runs of its longest end time
+    for (model, t_end), rows in sorted(keyed.items(), key=lambda item: item[0][1]):
+        table[model] = rows
+    models = [m for m in MODELS if m in table]
+    if not models:
+        return
+    fig, axes = plt.subplots(len(models), 1, figsize=(9, 3.2 * len(models)), sharex=True, squeeze=False)
+    any_row = next(iter(table[models[0]].values()))
+    t_end = max(float(r["t_end"]) for rows in table.values() for r in rows.values())
+    t = np.linspace(0, t_end, 1001)
+    p = parameters(any_row)
+    reference = prosperetti_amplitude(t, 1.0, **p)
+    omega0 = math.sqrt(p["sigma"] * p["k"] ** 3 / 2)
+    for ax, model in zip(axes[:, 0], models):
+        ax.plot(t, np.cos(omega0 * t), color="0.7", lw=1, ls=":", label="inviscid cos(omega0 t)")
+        ax.plot(t, reference, color="k", lw=1.5, label="Prosperetti (1981)")
+        for n in sorted(table[model]):
+            row = table[model][n]
+            series = runs[(row["label"], float(row["t_end"]))][1]
+            a0 = float(table[model][n]["a0"])
+            ax.plot([float(s["t"]) for s in series], [float(s["amplitude"]) / a0 for s in series], lw=1,
+                    label=f"{model}, {n} per wavelength")
+        ax.set_ylabel("a(t) / a0")
+        ax.legend(fontsize=7, loc="upper right")
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    out = pathlib.Path(sys.argv[1])
+    out.mkdir(parents=True, exist_ok=True)
+    runs = read_runs(sys.argv[2:])
+    md, _ = section(runs)
+    (out / "capillary_wave.md").write_text("\n".join(md))
+    plot(runs, out / "capillary_wave.png")
+    print(f"wrote {out / 'capillary_wave.md'} and {out / 'capillary_wave.png'}")
+
+
+if __name__ == "__main__":
+    main()
