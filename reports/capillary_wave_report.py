@@ -133,9 +133,9 @@ def plot(runs, out):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     keyed, _ = by_model(runs)
-    table = {}  # per model the runs of its longest end time
-    for (model, t_end), rows in sorted(keyed.items(), key=lambda item: item[0][1]):
-        table[model] = rows
+    table = {}  # per model all its runs, {(resolution, t_end): row}
+    for (model, t_end), rows in keyed.items():
+        table.setdefault(model, {}).update({(n, t_end): row for n, row in rows.items()})
     models = [m for m in MODELS if m in table]
     if not models:
         return
@@ -149,12 +149,11 @@ def plot(runs, out):
     for ax, model in zip(axes[:, 0], models):
         ax.plot(t, np.cos(omega0 * t), color="0.7", lw=1, ls=":", label="inviscid cos(omega0 t)")
         ax.plot(t, reference, color="k", lw=1.5, label="Prosperetti (1981)")
-        for n in sorted(table[model]):
-            row = table[model][n]
-            series = runs[(row["label"], float(row["t_end"]))][1]
-            a0 = float(table[model][n]["a0"])
-            ax.plot([float(s["t"]) for s in series], [float(s["amplitude"]) / a0 for s in series], lw=1,
-                    label=f"{model}, {n} per wavelength")
+        for n, t_end in sorted(table[model]):
+            row = table[model][(n, t_end)]
+            series = runs[(row["label"], t_end)][1]
+            ax.plot([float(s["t"]) for s in series], [float(s["amplitude"]) / float(row["a0"]) for s in series], lw=1,
+                    label=f"{model}, {n} per wavelength (to t = {t_end:g})")
         ax.set_ylabel("a(t) / a0")
         ax.legend(fontsize=7, loc="upper right")
         ax.grid(alpha=0.3)
