@@ -201,7 +201,27 @@ TEST(CapillaryWave, ReferenceTableAndFirstTrough) {
   EXPECT_FALSE(first_minimum({0, 1, 2}, {1, 0.5, 0.2}));
 }
 
-// GATE_RUN
+// The gate: CSF at 32 per wavelength to t = 0.6 (about one inviscid period), rms of
+// (a - a_Prosperetti) / a0 over the samples below 0.2. The bound comes from the study
+// (reports/results/capillary_wave, CSF to t = 0.6): rms 0.130 at 32 and 0.048 at 64 per
+// wavelength, falling at order 1.44 towards Prosperetti's curve (so the 32 error is discretisation,
+// mostly a period 8 % long: first trough at t = 0.329 against 0.305; 2.9 % at 64); 0.2 is the 32
+// error with a margin of half of it (the box's own error, the varicose mode's coth(pi), is 0.003).
+// A factor-2 sigma moves the reference itself by rms 0.55 over these samples (frequency times
+// sqrt 2), so a run with that force error would be at least 0.55 - 0.13 = 0.42 from it, beyond
+// the bound; the test checks the reference's shift against the bound plus the 32 error.
+TEST(CapillaryWave, GateAmplitudeFollowsProsperettiAt32PerWavelength) {
+  CapillaryWaveConfig c = config_at(32);
+  c.t_end = 0.6;
+  const CapillaryWaveResult r = run_capillary_wave(c);
+  ASSERT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
+  const ProsperettiTable table(ProsperettiTable::default_file());
+  const double rms = rms_amplitude_error(r, table), doubled = rms_doubled_sigma_difference(r, table);
+  std::printf("%s: rms (a - a_ref)/a0 = %.4f (bound 0.2); 2 sigma moves the reference by %.4f; %ld steps\n",
+              c.label().c_str(), rms, doubled, r.steps);
+  EXPECT_LT(rms, 0.2);
+  EXPECT_GT(doubled, 0.2 + 0.13);
+}
 
 }  // namespace
 }  // namespace sphst::capillary_wave
