@@ -26,6 +26,10 @@ endforeach()
 set_tests_properties(e2e.restart.rod_csf PROPERTIES LABELS "e2e;sanitize")
 sphst_reliability(rod_pec_continuity restart ${ROD_SCENE} --set time.t_end=0.03 --set output.every=20
                   --set time.integrator=\"pec\" --set physics.density=\"continuity\")
+# Walls and gravity: the wall particles are part of the saved state (their once-sorted order,
+# extrapolated pressure and mass), so the restart of the hydrostatic column is bitwise too.
+sphst_reliability(hydrostatic_column restart ${CMAKE_SOURCE_DIR}/scenes/walls/hydrostatic_column.toml
+                  --set time.t_end=0.06 --set output.every=20)
 
 sphst_reliability(rod_sigint interrupt ${ROD_SCENE} --signal INT --set time.t_end=0.2 --set output.every=100)
 sphst_reliability(sphere_3d_sigterm interrupt ${SPHERE_SCENE} --signal TERM --after-rows 10 --set time.t_end=0.12

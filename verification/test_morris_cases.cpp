@@ -1,7 +1,8 @@
 // The analyses of the Morris drop cases (verification/morris_cases/morris_case.hpp) against
 // signals whose answer is known (the period of a damped oscillation, also when it is quantised
 // in steps as the x semi-axis is; the time-averaged pressure jump), and the short gates of the
-// three cases (FORMULATION.md §6.3-6.5): equilibrium rod, square droplet, oscillating rod.
+// three cases (FORMULATION.md §6.3-6.5): equilibrium rod, square droplet, oscillating rod, and
+// of their 3D counterparts (§6.8): static sphere, oscillating sphere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -130,6 +131,60 @@ TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
   std::printf("%s: period %.4f (viscous reference %.4f, %+.1f %%)\n", c.label().c_str(), *period, viscous_period,
               100 * (*period / viscous_period - 1));
   EXPECT_NEAR(*period, viscous_period, 0.15 * viscous_period);
+}
+
+// The static sphere at 20 across (R = 5 dx), Wendland C2 hdx 1.5, CSF, t = 0.4: the mean jump over
+// t >= 0.2 is within 15 % of 2 sigma / R = 8. The study (t = 1, mean over the second half) gives
+// +8.3 %, +3.8 %, +1.3 % at 20, 30, 40 across (orders 2.0 and 3.6: converging to 2 sigma / R), so
+// 15 % is the 20-across error with a margin of 3/4 of it for the shorter average (acoustic
+// ringing of +-4 about the mean at this resolution); a force off by a factor 2 or 1/2 moves the
+// jump by about +100 % or -50 %. The 2D rod's sigma/R in place of 2 sigma/R would be -50 %.
+TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
+  DropCaseConfig c;
+  c.drop_case = DropCase::static_sphere;
+  c.model = SurfaceTensionModel::csf;
+  c.particles_across = 20;
+  c.t_end = 0.4;
+  c.record_every = 2;  // the study's n / 10
+  const DropCaseResult r = run_drop_case(c);
+  ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
+  const double jump = mean_pressure_jump(r, 0.2), expected = laplace_pressure_jump(r);
+  std::printf("%s: pressure jump %.4f (2 sigma/R %.4f), %ld steps, %ld particles\n", r.config.label().c_str(), jump, expected,
+              r.steps, r.particles);
+  EXPECT_EQ(expected, 8.0);
+  EXPECT_NEAR(jump, expected, 0.15 * expected);
+}
+
+// The oscillating sphere at 20 across (R = 5 dx), CSF, mu = 0.005, t = 1 (the study's run): the
+// period of the deformation moment against the inviscid 3D mode-2 period T0 = 0.3585 (Lamb 1932
+// §275). The study's periods are +32.1 %, +18.6 %, +15.8 % over T0 at 20, 30, 40 across,
+// converging from above (towards a limit a few % over T0: viscosity and the finite amplitude
+// U/omega = 0.11 R lengthen it; no 3D viscous reference is implemented). The window is half to
+// 1.5 times the 20-across error, +16 % to +48 %: a force off by a factor 2 or 1/2 scales the
+// period by 0.71 or 1.41, to -6.6 % or +86 %, both outside it, and so would the 2D mode-2
+// frequency (T = 0.4534, +26 %, is inside: the study's convergence, not this gate, tells 2D from 3D).
+TEST(MorrisCases, OscillatingSpherePeriodIsTheModeTwoPeriod) {
+  DropCaseConfig c;
+  c.drop_case = DropCase::oscillating_sphere;
+  c.model = SurfaceTensionModel::csf;
+  c.particles_across = 20;
+  c.t_end = 1.0;
+  c.record_every = 2;  // the study's n / 10
+  const DropCaseResult r = run_drop_case(c);
+  ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
+  std::vector<double> t, deformation;
+  for (const DropSample& s : r.samples) {
+    t.push_back(s.t);
+    deformation.push_back(s.deformation);
+  }
+  const auto period = period_from_crossings(t, deformation);
+  ASSERT_TRUE(period) << r.config.label() << ": no oscillation of the deformation moment";
+  const double T0 = inviscid_mode2_period(r);
+  std::printf("%s: period %.4f (inviscid 3D mode 2 %.4f, %+.1f %%)\n", r.config.label().c_str(), *period, T0,
+              100 * (*period / T0 - 1));
+  EXPECT_NEAR(T0, 0.358484, 1e-6);
+  EXPECT_GT(*period, 1.16 * T0);
+  EXPECT_LT(*period, 1.48 * T0);
 }
 
 }  // namespace
