@@ -139,14 +139,19 @@ TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
 // 15 % is the 20-across error with a margin of 3/4 of it for the shorter average (acoustic
 // ringing of +-4 about the mean at this resolution); a force off by a factor 2 or 1/2 moves the
 // jump by about +100 % or -50 %. The 2D rod's sigma/R in place of 2 sigma/R would be -50 %.
-TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
+// A 3D case with CSF at 20 across, sampled as the study does (every n / 10 steps), to t_end.
+DropCaseResult run_sphere_case(DropCase drop_case, double t_end) {
   DropCaseConfig c;
-  c.drop_case = DropCase::static_sphere;
+  c.drop_case = drop_case;
   c.model = SurfaceTensionModel::csf;
   c.particles_across = 20;
-  c.t_end = 0.4;
-  c.record_every = 2;  // the study's n / 10
-  const DropCaseResult r = run_drop_case(c);
+  c.t_end = t_end;
+  c.record_every = 2;
+  return run_drop_case(c);
+}
+
+TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
+  const DropCaseResult r = run_sphere_case(DropCase::static_sphere, 0.4);
   ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
   const double jump = mean_pressure_jump(r, 0.2), expected = laplace_pressure_jump(r);
   std::printf("%s: pressure jump %.4f (2 sigma/R %.4f), %ld steps, %ld particles\n", r.config.label().c_str(), jump, expected,
@@ -164,13 +169,7 @@ TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
 // period by 0.71 or 1.41, to -6.6 % or +86 %, both outside it, and so would the 2D mode-2
 // frequency (T = 0.4534, +26 %, is inside: the study's convergence, not this gate, tells 2D from 3D).
 TEST(MorrisCases, OscillatingSpherePeriodIsTheModeTwoPeriod) {
-  DropCaseConfig c;
-  c.drop_case = DropCase::oscillating_sphere;
-  c.model = SurfaceTensionModel::csf;
-  c.particles_across = 20;
-  c.t_end = 1.0;
-  c.record_every = 2;  // the study's n / 10
-  const DropCaseResult r = run_drop_case(c);
+  const DropCaseResult r = run_sphere_case(DropCase::oscillating_sphere, 1.0);
   ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
   std::vector<double> t, deformation;
   for (const DropSample& s : r.samples) {
