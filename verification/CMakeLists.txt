@@ -8,7 +8,7 @@ include(GoogleTest)
 # executables, one short run of the program (end_to_end.cmake) and the fuzz tests (fuzz/); it
 # builds only the target sphst_sanitize_subset, which depends on exactly what they need.
 set(SPHST_SANITIZE_UNIT_TESTS test_kernels test_neighbours test_scene test_setup test_surface_tension test_blow_up
-                              test_output)
+                              test_output test_walls)
 add_custom_target(sphst_sanitize_subset)
 
 file(GLOB SPHST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -37,3 +37,5 @@ set_tests_properties(e2e.geometry_disc.refuses_to_overwrite PROPERTIES LABELS e2
 sphst_expect_error(curvature_form geometry ${GEOMETRY_DISC_SCENE} interface.curvature "got \"mean\"" "interface.curvature=\"mean\"")
 sphst_expect_error(reliable_eps geometry ${GEOMETRY_DISC_SCENE} interface.reliable_eps "must be > 0" interface.reliable_eps=0)
 sphst_expect_error(hdx_curvature geometry ${GEOMETRY_DISC_SCENE} discretization.hdx_curvature "must be > 0" discretization.hdx_curvature=-1)
+sphst_expect_error(walls geometry ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml domain.walls "run it without walls"
+                   "domain.walls=[false, true, false]")

@@ -30,6 +30,9 @@ struct GeometryOptions {
 // computes the geometry and writes it. Returns the number of reliable normals.
 template <int Dim>
 Index write_geometry(const SceneConfig& scene, const std::filesystem::path& csv, bool overwrite) {
+  for (int k = 0; k < Dim; ++k)
+    if (scene.walls[static_cast<std::size_t>(k)])  // a wall's colour exists only as a run extrapolates it
+      throw SceneError(scene.file, "domain.walls", "sphst geometry measures the fluid's interface alone: run it without walls");
   Particles<Dim> particles = make_particles<Dim>(scene);
   if (std::filesystem::exists(csv) && !overwrite)
     throw std::runtime_error(csv.string() + " exists (pass --overwrite to replace it)");
