@@ -68,13 +68,13 @@ void run_stage(Stage stage, StageState<Dim>& s, const K& kernel, ParticleReorder
   switch (stage) {
     case Stage::grid: return reorder.apply(s.p, s.grid.build(s.p.position));
     case Stage::neighbour_list: return s.neighbours.build(s.grid, s.p.position, s.p.owned);
-    case Stage::density: return fluid_detail::density_summation_sweep(kernel, s.neighbours, s.p);
+    case Stage::density: return fluid_detail::density_summation_sweep<ParticleVolume::mass_over_density>(kernel, s.neighbours, s.p);
     case Stage::smoothed_color: return compute_smoothed_color(s.p, s.neighbours, kernel, g);
     case Stage::difference_normal: return compute_difference_normals(s.p, s.neighbours, kernel, g);
     case Stage::curvature: return compute_curvature<MorrisCorrectedCurvature>(s.p, s.neighbours, kernel, g);
     case Stage::pressure_force: {
       const std::vector<Real> mu(2, Real(0)), c(2, Real(20));
-      const fluid_detail::ForceInputs<Dim> in{s.p, s.p.pressure, mu, c, kernel.h(), 0};
+      const fluid_detail::ForceInputs<Dim> in{s.p, s.p.pressure, mu, c, kernel.h(), 0, false};
       return fluid_detail::force_sweep<PressureForm::symmetric, ViscosityModel::none, false>(kernel, s.neighbours, in,
                                                                                             s.rates);
     }

@@ -88,7 +88,9 @@ ForceScales pair_force_scales(const Particles<Dim>& p, const Domain<Dim>& domain
       magnitude += symmetric_pressure_term<Dim>(p.mass[sb], std::abs(p.pressure[sa]), std::abs(p.pressure[sb]),
                                                 p.density[sa], p.density[sb], grad_W).norm() +
                    rho2_pressure_term<Dim>(p.mass[sb], std::abs(p.pressure[sa]), std::abs(p.pressure[sb]),
-                                           p.density[sa], p.density[sb], grad_W).norm();
+                                           p.density[sa], p.density[sb], grad_W).norm() +
+                   hu_adams_pressure_term<Dim>(p.mass[sa], std::abs(p.pressure[sa]), std::abs(p.pressure[sb]),
+                                               p.mass[sa] / p.density[sa], p.mass[sb] / p.density[sb], grad_W).norm();
       const Real mu = mu_per_phase[static_cast<std::size_t>(p.phase[sa])] + mu_per_phase[static_cast<std::size_t>(p.phase[sb])];
       magnitude += std::abs(p.mass[sb] * mu / (p.density[sa] * p.density[sb]) * r_ab.dot(grad_W) / r2) *
                    (p.velocity[sa] - p.velocity[sb]).norm();

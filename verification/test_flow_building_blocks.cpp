@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "flow_test_support.hpp"
+#include "setup/make_particles.hpp"
 #include "physics/equation_of_state.hpp"
 #include "physics/time_step_limits.hpp"
 
@@ -71,26 +72,37 @@ TEST(TimeStepLimits, FormulasOfSection5) {
 // the kernel, independently of the neighbour search), to round-off (n_nb eps). S0 - 1 is the
 // kernel's lattice error (see test_kernels' Poisson-summation check); it is printed per
 // kernel and hdx.
+struct LatticeSum {
+  Real S0 = 0;        // dx^d sum over lattice offsets of W
+  Index offsets = 0;  // how many offsets W reaches
+};
+
+template <class Shape, int Dim>
+LatticeSum lattice_sum(const Kernel<Shape, Dim>& kernel, Real dx) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
+  LatticeSum sum;
+  std::array<int, Dim> i{};
+  i.fill(-reach);
+  while (true) {
+    Vec<Dim> r;
+    for (int k = 0; k < Dim; ++k) r[k] = i[k] * dx;
+    sum.S0 += std::pow(dx, Dim) * kernel.W(r.norm());
+    sum.offsets += kernel.W(r.norm()) > 0;
+    int k = 0;
+    while (k < Dim && ++i[k] > reach) i[k++] = -reach;
+    if (k == Dim) break;
+  }
+  return sum;
+}
+
 template <int Dim, class Shape>
 void check_lattice_density(Real hdx) {
   const Real dx = 0.05, L = 1.0;
   SceneConfig scene = test::box_scene(Dim, L, dx, Shape::type, hdx, true);
   scene.phases = {{"only", 3.0, 10.0, 0.0}};
   const Kernel<Shape, Dim> kernel(scene.h());
-  const int n = static_cast<int>(std::lround(L / dx)), reach = static_cast<int>(std::ceil(kernel.support() / dx));
-  Real S0 = 0;
-  Index offsets = 0;
-  std::array<int, Dim> i{};
-  i.fill(-reach);
-  while (true) {
-    Vec<Dim> r;
-    for (int k = 0; k < Dim; ++k) r[k] = i[k] * dx;
-    S0 += std::pow(dx, Dim) * kernel.W(r.norm());
-    offsets += kernel.W(r.norm()) > 0;
-    int k = 0;
-    while (k < Dim && ++i[k] > reach) i[k++] = -reach;
-    if (k == Dim) break;
-  }
+  const int n = static_cast<int>(std::lround(L / dx));
+  const auto [S0, offsets] = lattice_sum(kernel, dx);
   Particles<Dim> p;
   Index count = 1;
   for (int k = 0; k < Dim; ++k) count *= n;
@@ -124,6 +136,33 @@ TEST(SummationDensity, UniformLatticeGivesRho0TimesTheLatticeSum) {
     check_lattice_density<3, CubicSpline>(hdx);
     check_lattice_density<3, QuinticSpline>(hdx);
   }
+}
+
+// Across a density jump of 1:1000 on the same lattice, number-density summation (Hu & Adams
+// 2006) gives every particle its own phase's rho0 S0, next to the interface too, to round-off:
+// rho_a = m_a sum_b W_ab does not see the neighbours' masses. Mass summation does: a light
+// particle a spacing from the interface sums heavy masses and is off by orders of magnitude
+// (printed: the smearing the volume formulation removes).
+TEST(SummationDensity, NumberDensityIsBlindToADensityJump) {
+  SceneConfig scene = test::box_scene(2, 1.0, 0.05, KernelType::quintic, 1.5, true);
+  scene.phases = {{"air", 1e-3, 10.0 * std::sqrt(1000.0), 0.0}, {"water", 1.0, 10.0, 0.0}};
+  scene.regions = {test::band_region(0.25, 0.75)};
+  const auto [S0, offsets] = lattice_sum(Kernel<QuinticSpline, 2>(scene.h()), scene.dx);
+  Real worst_mass_form = 0;
+  for (ParticleVolume volume : {ParticleVolume::inverse_number_density, ParticleVolume::mass_over_density}) {
+    scene.physics.volume = volume;
+    const Simulation<2> sim(scene, make_particles<2>(scene));
+    const Particles<2>& p = sim.particles();
+    for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
+      const Real expected = scene.phases[static_cast<std::size_t>(p.phase[a])].rho0 * S0;
+      if (volume == ParticleVolume::inverse_number_density)
+        ASSERT_NEAR(p.density[a], expected, static_cast<Real>(offsets) * eps * expected) << "particle " << a;
+      else
+        worst_mass_form = std::max(worst_mass_form, std::abs(p.density[a] / expected - 1));
+    }
+  }
+  std::cout << "mass summation at a 1:1000 jump: worst |rho / (rho0 S0) - 1| = " << worst_mass_form << "\n";
+  EXPECT_GT(worst_mass_form, 1.0);  // the light side next to the interface: heavy masses dominate its sum
 }
 
 }  // namespace

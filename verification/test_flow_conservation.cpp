@@ -18,6 +18,7 @@ struct Variant {
   PressureForm pressure;
   ViscosityModel viscosity;
   IntegratorType integrator;
+  ParticleVolume volume = ParticleVolume::mass_over_density;
 };
 
 class MomentumConservation : public ::testing::TestWithParam<Variant> {};
@@ -33,6 +34,7 @@ TEST_P(MomentumConservation, TotalMomentumStaysAtRoundOff) {
   SceneConfig scene = test::box_scene(2, 1.0, 0.04, KernelType::quintic, 1.3, true);
   scene.physics.density = v.density;
   scene.physics.pressure = v.pressure;
+  scene.physics.volume = v.volume;
   scene.physics.viscosity = v.viscosity;
   scene.physics.artificial_alpha = 0.1;
   scene.time.integrator = v.integrator;
@@ -70,15 +72,19 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"symmetric_morris_summation_verlet", DensityForm::summation, PressureForm::symmetric, ViscosityModel::morris, IntegratorType::verlet},
         Variant{"rho2_artificial_continuity_verlet", DensityForm::continuity, PressureForm::rho2, ViscosityModel::artificial, IntegratorType::verlet},
         Variant{"symmetric_inviscid_continuity_pec", DensityForm::continuity, PressureForm::symmetric, ViscosityModel::none, IntegratorType::pec},
-        Variant{"rho2_morris_summation_pec", DensityForm::summation, PressureForm::rho2, ViscosityModel::morris, IntegratorType::pec}),
+        Variant{"rho2_morris_summation_pec", DensityForm::summation, PressureForm::rho2, ViscosityModel::morris, IntegratorType::pec},
+        Variant{"hu_adams_morris_number_summation_verlet", DensityForm::summation, PressureForm::hu_adams,
+                ViscosityModel::morris, IntegratorType::verlet, ParticleVolume::inverse_number_density},
+        Variant{"hu_adams_artificial_number_continuity_pec", DensityForm::continuity, PressureForm::hu_adams,
+                ViscosityModel::artificial, IntegratorType::pec, ParticleVolume::inverse_number_density}),
     [](const auto& info) { return std::string(info.param.name); });
 
-// Pressure forces are central (along r_ab) in both forms, so on a free cloud (open axes) they
+// Pressure forces are central (along r_ab) in every form, so on a free cloud (open axes) they
 // exert no net torque, and velocity Verlet conserves the angular momentum of central forces
 // exactly; only rounding remains: per step |dL| <= n_nb eps dt sum_a m_a |x_a| sum_b |a_ab|
 // + 3 eps sum_a m_a |x_a| |v_a|.
 TEST(AngularMomentum, PressureForcesOnAFreeCloud) {
-  for (PressureForm form : {PressureForm::symmetric, PressureForm::rho2}) {
+  for (PressureForm form : {PressureForm::symmetric, PressureForm::rho2, PressureForm::hu_adams}) {
     SceneConfig scene = test::box_scene(2, 1.0, 0.04, KernelType::cubic, 1.5, false);
     scene.physics.pressure = form;
     Particles<2> cloud = test::random_particles<2>(scene, 500, 0.5, 9);

@@ -14,21 +14,42 @@ namespace {
 // summation density, the p/rho^2 pressure form, no viscosity and no XSPH (FORMULATION.md §2);
 // a symplectic integrator then has an energy error O(dt^2). Random velocities of speed 1
 // (Mach 0.1) in a periodic box make the energy exchange between kinetic and compressional.
-Real max_energy_error(Real dt, IntegratorType integrator) {
-  SceneConfig scene = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.3, true);
+SceneConfig one_phase_box() {
+  SceneConfig scene = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.3, true);  // 25 x 25 lattice
   scene.phases = {{"fluid", 1.0, 10.0, 0.0}};
   scene.physics.pressure = PressureForm::rho2;
+  return scene;
+}
+
+// The same conservation with number-density summation and the Hu & Adams (2006) pressure form
+// (pair_terms.hpp: d/dt sum m u(rho) = sum_ab p_a V_a^2 v_ab . grad W_ab cancels the pressure
+// work exactly whatever the masses), tried where it matters: a band of density 1 in a fluid of
+// density 1e-3 with equal bulk moduli rho0 c^2 (c = 10 and 10 sqrt(1000)).
+SceneConfig ratio_1000_band() {
+  SceneConfig scene = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.3, true);
+  scene.phases = {{"air", 1e-3, 10.0 * std::sqrt(1000.0), 0.0}, {"water", 1.0, 10.0, 0.0}};
+  scene.regions = {test::band_region(0.125, 0.375)};
+  scene.physics.volume = ParticleVolume::inverse_number_density;
+  scene.physics.pressure = PressureForm::hu_adams;
+  return scene;
+}
+
+// max |E - E0| / E0 over `steps` steps of dt.
+Real max_energy_error(SceneConfig scene, Real dt, int steps, IntegratorType integrator) {
   scene.time.integrator = integrator;
   scene.initial_velocity = {InitialVelocityConfig::Type::random, 1.0, 1};
-  Simulation<2> sim(scene, make_particles<2>(scene));  // 25 x 25 lattice
+  Simulation<2> sim(scene, make_particles<2>(scene));
   const Real e0 = sim.diagnostics().total_energy();
   Real worst = 0;
-  const int steps = static_cast<int>(std::lround(0.04 / dt));
   for (int s = 0; s < steps; ++s) {
     sim.step(dt);
     worst = std::max(worst, std::abs(sim.diagnostics().total_energy() - e0));
   }
   return worst / e0;
+}
+
+Real max_energy_error(Real dt, IntegratorType integrator) {
+  return max_energy_error(one_phase_box(), dt, static_cast<int>(std::lround(0.04 / dt)), integrator);
 }
 
 TEST(TimeIntegration, VerletEnergyErrorShrinksAsDtSquared) {
@@ -52,6 +73,21 @@ TEST(TimeIntegration, PredictorCorrectorEnergyErrorIsSecondOrder) {
   const Real order = std::log2(e1 / e2);
   std::cout << "PEC max |E - E0|/E0: " << e1 << ", " << e2 << "; observed order " << order << "\n";
   EXPECT_GT(order, 1.75);  // midpoint: second order (not symplectic, so no bounded-error guarantee)
+}
+
+TEST(TimeIntegration, NumberDensityHuAdamsConservesEnergyAtDensityRatio1000) {
+  // dt from 0.7 of the light phase's sound limit 0.25 h / (c + v) = 2.05e-5 down by halves, over
+  // the same time (100 steps of the largest).
+  const Real dt1 = 1.4e-5, t = 100 * dt1;
+  const Real e1 = max_energy_error(ratio_1000_band(), dt1, 100, IntegratorType::verlet);
+  const Real e2 = max_energy_error(ratio_1000_band(), dt1 / 2, 200, IntegratorType::verlet);
+  const Real e3 = max_energy_error(ratio_1000_band(), dt1 / 4, 400, IntegratorType::verlet);
+  const Real order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
+  std::cout << "ratio 1000, number density, Hu & Adams pressure, to t = " << t << ": max |E - E0|/E0 " << e1 << ", "
+            << e2 << ", " << e3 << "; observed orders " << order12 << ", " << order23 << "\n";
+  EXPECT_NEAR(order12, 2.0, 0.25);  // as for one phase above
+  EXPECT_NEAR(order23, 2.0, 0.25);
+  EXPECT_GT(e3, 1e-10);
 }
 
 }  // namespace

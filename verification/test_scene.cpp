@@ -489,6 +489,7 @@ TEST_F(SceneTest, HashIdentifiesContent) {
 TEST_F(SceneTest, PhysicsKeysAndTheirDefaults) {
   SceneConfig config = read(flat_interface);
   EXPECT_EQ(config.physics.density, DensityForm::summation);
+  EXPECT_EQ(config.physics.volume, ParticleVolume::mass_over_density);
   EXPECT_EQ(config.physics.eos, EosType::isothermal);
   EXPECT_EQ(config.physics.pressure, PressureForm::symmetric);
   EXPECT_EQ(config.physics.viscosity, ViscosityModel::none);
@@ -510,6 +511,9 @@ TEST_F(SceneTest, PhysicsKeysAndTheirDefaults) {
   EXPECT_TRUE(config.physics.thermal_energy);
   EXPECT_EQ(config.phases[0].gamma, 7.0);
   EXPECT_EQ(config.phases[1].gamma, 1.4);
+  config = read(flat_interface + "\n[physics]\nparticle_volume = \"inverse_number_density\"\npressure = \"hu_adams\"\n");
+  EXPECT_EQ(config.physics.volume, ParticleVolume::inverse_number_density);
+  EXPECT_EQ(config.physics.pressure, PressureForm::hu_adams);
 }
 
 TEST_F(SceneTest, PhysicsKeyErrors) {
@@ -521,6 +525,8 @@ TEST_F(SceneTest, PhysicsKeyErrors) {
                "missing required key");
   expect_error(flat_interface + "\n[physics]\nartificial_alpha = 0.1\n", "physics.artificial_alpha",
                "applies only to viscosity = \"artificial\"");
+  expect_error(flat_interface + "\n[physics]\nparticle_volume = \"number\"\n", "physics.particle_volume",
+               "expected one of \"mass_over_density\", \"inverse_number_density\", got \"number\"");
   expect_error(flat_interface + "\n[physics]\nxsph = 1.5\n", "physics.xsph", "must be <= 1 (got 1.5)");
   expect_error(flat_interface + "\n[physics]\nshifting = -1\n", "physics.shifting", "must be >= 0 and finite (got -1)");
   expect_error(flat_interface + "\n[physics]\nshifting = 20\n", "physics.shifting", "must be <= 10 (Skillen et al. use 1 to 6) (got 20)");

@@ -27,6 +27,7 @@ struct ForceInputs {
   const std::vector<Real>& mu;  // per phase
   const std::vector<Real>& c;   // per phase
   Real h, alpha;
+  bool number_density;  // ParticleVolume::inverse_number_density: continuity advances m_a sum_b W_ab
 };
 
 // The fused pressure + viscosity (+ continuity) sweep: one gather loop over neighbour pairs.
@@ -37,7 +38,7 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     const Vec<Dim> v_a = p.velocity[sa];
-    const Real rho_a = p.density[sa], p_a = in.pressure[sa];
+    const Real rho_a = p.density[sa], p_a = in.pressure[sa], m_a = p.mass[sa], V_a = m_a / rho_a;
     const Real mu_a = in.mu[static_cast<std::size_t>(p.phase[sa])];
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
     Vec<Dim> acc = Vec<Dim>::Zero();
@@ -49,8 +50,10 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
       const Real m_b = p.mass[sb], rho_b = p.density[sb];
       if constexpr (P == PressureForm::symmetric)
         acc += symmetric_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
-      else
+      else if constexpr (P == PressureForm::rho2)
         acc += rho2_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
+      else
+        acc += hu_adams_pressure_term<Dim>(m_a, p_a, in.pressure[sb], V_a, m_b / rho_b, grad_W);
       if constexpr (V != ViscosityModel::none || Continuity) {
         const Vec<Dim> v_ab = v_a - p.velocity[sb];
         const auto phase_b = static_cast<std::size_t>(p.phase[sb]);
@@ -60,7 +63,7 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
         if constexpr (V == ViscosityModel::artificial)
           acc += artificial_viscosity_term<Dim>(m_b, in.alpha, in.h, 0.5 * (c_a + in.c[phase_b]), 0.5 * (rho_a + rho_b),
                                                 r_ab, r2, v_ab, grad_W);
-        if constexpr (Continuity) drho += continuity_term<Dim>(m_b, v_ab, grad_W);
+        if constexpr (Continuity) drho += continuity_term<Dim>(in.number_density ? m_a : m_b, v_ab, grad_W);
       }
     });
     out.acceleration[sa] = acc;
@@ -68,12 +71,16 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
   });
 }
 
-template <class Kernel, int Dim>
+template <ParticleVolume Volume, class Kernel, int Dim>
 void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, Particles<Dim>& p) {
   for_each_owned_particle(p.owned, [&](Index a) {
+    const Real m_a = p.mass[static_cast<std::size_t>(a)];
     Real rho = 0;
     neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
-      rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(r));
+      if constexpr (Volume == ParticleVolume::mass_over_density)
+        rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(r));
+      else
+        rho += number_density_summation_term(m_a, kernel.W(r));
     });
     p.density[static_cast<std::size_t>(a)] = rho;
   });
@@ -145,8 +152,11 @@ void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
       case ViscosityModel::artificial: return with_density.template operator()<P, ViscosityModel::artificial>();
     }
   };
-  if (physics.pressure == PressureForm::symmetric) with_viscosity.template operator()<PressureForm::symmetric>();
-  else with_viscosity.template operator()<PressureForm::rho2>();
+  switch (physics.pressure) {
+    case PressureForm::symmetric: return with_viscosity.template operator()<PressureForm::symmetric>();
+    case PressureForm::rho2: return with_viscosity.template operator()<PressureForm::rho2>();
+    case PressureForm::hu_adams: return with_viscosity.template operator()<PressureForm::hu_adams>();
+  }
 }
 
 }  // namespace fluid_detail
@@ -208,7 +218,12 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
   if (p.walls > 0 && !fluid_grid) throw std::invalid_argument("FluidModel::evaluate: wall particles need the fluid's grid");
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
-      timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, neighbours, p); });
+      timers.time("density", [&] {
+        if (scene_.physics.volume == ParticleVolume::mass_over_density)
+          fluid_detail::density_summation_sweep<ParticleVolume::mass_over_density>(kernel, neighbours, p);
+        else
+          fluid_detail::density_summation_sweep<ParticleVolume::inverse_number_density>(kernel, neighbours, p);
+      });
     if (has_surface_tension())
       timers.time("interface", [&] { compute_interface_geometry(scene_, p, neighbours, rates.interface); });
     timers.time("pressure", [&] {
@@ -229,7 +244,8 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
                                                                           : std::span<const Real>(rates.force_pressure);
-      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha};
+      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha,
+                                              scene_.physics.volume == ParticleVolume::inverse_number_density};
       fluid_detail::with_force_terms(scene_.physics, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
         fluid_detail::force_sweep<P, V, Continuity>(kernel, neighbours, in, rates);
       });

@@ -10,10 +10,15 @@ namespace sphst {
 // Summation density, Morris 2000 (R 4.1): contribution m_b W_ab to rho_a.
 inline Real density_summation_term(Real m_b, Real W) { return m_b * W; }
 
-// Continuity equation (R 2.8): contribution m_b v_ab . grad_a W_ab to drho_a/dt.
+// Number-density summation, Hu & Adams 2006: rho_a = m_a sigma_a with sigma_a = sum_b W_ab
+// (so V_a = m_a / rho_a = 1 / sigma_a): the contribution m_a W_ab to rho_a.
+inline Real number_density_summation_term(Real m_a, Real W) { return m_a * W; }
+
+// Continuity equation (R 2.8): contribution m v_ab . grad_a W_ab to drho_a/dt, with m = m_b
+// (mass over density) or m = m_a (number density, the time derivative of m_a sum_b W_ab).
 template <int Dim>
-Real continuity_term(Real m_b, const Vec<Dim>& v_ab, const Vec<Dim>& grad_W) {
-  return m_b * v_ab.dot(grad_W);
+Real continuity_term(Real m, const Vec<Dim>& v_ab, const Vec<Dim>& grad_W) {
+  return m * v_ab.dot(grad_W);
 }
 
 // Symmetric pressure acceleration, Morris 2000 (R 4.6): -m_b (p_a + p_b)/(rho_a rho_b) grad_a W_ab.
@@ -26,6 +31,14 @@ Vec<Dim> symmetric_pressure_term(Real m_b, Real p_a, Real p_b, Real rho_a, Real 
 template <int Dim>
 Vec<Dim> rho2_pressure_term(Real m_b, Real p_a, Real p_b, Real rho_a, Real rho_b, const Vec<Dim>& grad_W) {
   return (-m_b * (p_a / (rho_a * rho_a) + p_b / (rho_b * rho_b))) * grad_W;
+}
+
+// Inter-particle-averaged pressure acceleration, Hu & Adams 2006:
+// -(p_a V_a^2 + p_b V_b^2) / m_a grad_a W_ab with V = m / rho. Pairwise antisymmetric in force;
+// with number-density summation it conserves energy (as rho2 does with mass summation).
+template <int Dim>
+Vec<Dim> hu_adams_pressure_term(Real m_a, Real p_a, Real p_b, Real V_a, Real V_b, const Vec<Dim>& grad_W) {
+  return (-(p_a * V_a * V_a + p_b * V_b * V_b) / m_a) * grad_W;
 }
 
 // Laminar viscosity, Morris et al. 1997 (R 4.7) with dynamic viscosity:

@@ -14,10 +14,15 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
   physics.density = choice<DensityForm>(
       doc, "physics.density", {{"summation", DensityForm::summation}, {"continuity", DensityForm::continuity}},
       "summation");
+  physics.volume = choice<ParticleVolume>(doc, "physics.particle_volume",
+                                          {{"mass_over_density", ParticleVolume::mass_over_density},
+                                           {"inverse_number_density", ParticleVolume::inverse_number_density}},
+                                          "mass_over_density");
   physics.eos = choice<EosType>(doc, "physics.eos", {{"isothermal", EosType::isothermal}, {"tait", EosType::tait}},
                                 "isothermal");
   physics.pressure = choice<PressureForm>(
-      doc, "physics.pressure", {{"symmetric", PressureForm::symmetric}, {"rho2", PressureForm::rho2}}, "symmetric");
+      doc, "physics.pressure", {{"symmetric", PressureForm::symmetric}, {"rho2", PressureForm::rho2}, {"hu_adams", PressureForm::hu_adams}},
+      "symmetric");
   physics.viscosity = choice<ViscosityModel>(doc, "physics.viscosity",
                                              {{"none", ViscosityModel::none},
                                               {"morris", ViscosityModel::morris},

@@ -11,8 +11,12 @@ struct SceneConfig;
 class SceneDocument;
 
 enum class DensityForm { summation, continuity };          // R 4.1; R 2.8
+// What a particle's volume V = m/rho is: mass over a density summed from the neighbours' masses
+// (Morris 2000, R 4.1), or one over the particle number density sum_b W_ab (Hu & Adams 2006),
+// which makes rho_a = m_a sum_b W_ab blind to the neighbours' phases (density ratios to 1:1000).
+enum class ParticleVolume { mass_over_density, inverse_number_density };
 enum class EosType { isothermal, tait };                   // R 4.5; R 2.22
-enum class PressureForm { symmetric, rho2 };               // R 4.6; R 2.11
+enum class PressureForm { symmetric, rho2, hu_adams };     // R 4.6; R 2.11; Hu & Adams 2006
 enum class ViscosityModel { none, morris, artificial };    // R 4.7; R 2.12-2.14
 enum class IntegratorType { pec, verlet };
 
@@ -37,6 +41,7 @@ struct SurfaceTensionConfig {
 
 struct PhysicsConfig {
   DensityForm density = DensityForm::summation;
+  ParticleVolume volume = ParticleVolume::mass_over_density;
   EosType eos = EosType::isothermal;
   PressureForm pressure = PressureForm::symmetric;
   ViscosityModel viscosity = ViscosityModel::none;
