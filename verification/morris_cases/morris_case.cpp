@@ -19,7 +19,8 @@
 namespace sphst::morris_cases {
 
 constexpr DropCase all_drop_cases[] = {DropCase::equilibrium_rod, DropCase::square_droplet, DropCase::oscillating_rod,
-                                      DropCase::static_sphere, DropCase::oscillating_sphere};
+                                      DropCase::static_sphere, DropCase::oscillating_sphere,
+                                      DropCase::density_ratio_static_drop, DropCase::density_ratio_oscillating_drop};
 
 DropCase parse_drop_case(const std::string& name) {
   std::string names;
@@ -37,9 +38,26 @@ const char* drop_case_name(DropCase c) {
     case DropCase::oscillating_rod: return "oscillating_rod";
     case DropCase::static_sphere: return "static_sphere";
     case DropCase::oscillating_sphere: return "oscillating_sphere";
+    case DropCase::density_ratio_static_drop: return "density_ratio_static_drop";
+    case DropCase::density_ratio_oscillating_drop: return "density_ratio_oscillating_drop";
   }
   return "";
 }
+
+namespace {
+
+// The case's scene file, relative to the source tree.
+std::string scene_file(DropCase c) {
+  switch (c) {
+    case DropCase::static_sphere:
+    case DropCase::oscillating_sphere: return std::string("scenes/sphere_3d/") + drop_case_name(c) + ".toml";
+    case DropCase::density_ratio_static_drop: return "scenes/density_ratio/static_drop.toml";
+    case DropCase::density_ratio_oscillating_drop: return "scenes/density_ratio/oscillating_drop.toml";
+    default: return std::string("scenes/morris/") + drop_case_name(c) + ".toml";
+  }
+}
+
+}  // namespace
 
 std::string DropCaseConfig::label() const {
   char text[200];
@@ -52,18 +70,31 @@ std::string DropCaseConfig::label() const {
     std::snprintf(text, sizeof text, "_mu%g", *mu);
     name += text;
   }
+  if (density_ratio) {
+    std::snprintf(text, sizeof text, "_ratio%g", *density_ratio);
+    name += text;
+  }
+  if (mass_formulation) name += "_mass";
   return name;
 }
 
 SceneConfig drop_case_scene(const DropCaseConfig& config) {
-  const bool sphere = config.drop_case == DropCase::static_sphere || config.drop_case == DropCase::oscillating_sphere;
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / (sphere ? "scenes/sphere_3d" : "scenes/morris") /
-                                          (std::string(drop_case_name(config.drop_case)) + ".toml"));
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / scene_file(config.drop_case));
   cases::override_surface_tension(doc, config.model, doc.get<double>("physics.surface_tension.sigma"));
   if (config.kernel) cases::override_string(doc, "discretization.kernel", std::string(kernel_name(*config.kernel)));
   if (config.hdx) cases::override_number(doc, "discretization.hdx", *config.hdx);
   cases::override_number(doc, "discretization.dx", 1.0 / config.particles_across);
   if (config.mu) cases::override_viscosity(doc, *config.mu);
+  if (config.density_ratio) {
+    const double ratio = *config.density_ratio;
+    cases::override_number(doc, "phase.0.rho0", doc.get<double>("phase.1.rho0") / ratio);
+    cases::override_number(doc, "phase.0.c", doc.get<double>("phase.1.c") * std::sqrt(ratio));
+    cases::override_number(doc, "phase.0.mu", doc.get_or<double>("phase.1.mu", 0) / ratio);
+  }
+  if (config.mass_formulation) {
+    cases::override_string(doc, "physics.particle_volume", "mass_over_density");
+    cases::override_string(doc, "physics.pressure", "symmetric");
+  }
   if (config.t_end) cases::override_number(doc, "time.t_end", *config.t_end);
   for (const std::string& o : config.overrides) doc.apply_override(o);
   return read_scene_config(doc);
@@ -163,7 +194,8 @@ DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& sc
   result.radius = nominal_radius(scene);
   result.support = sim.model().support();
   result.dx = scene.dx;
-  result.mu = scene.phases[0].mu;
+  result.mu = scene.phases.at(1).mu;
+  result.volume = scene.physics.volume;
   result.sigma = scene.physics.surface_tension.sigma;
   result.rho_out = scene.phases.at(0).rho0;
   result.rho_in = scene.phases.at(1).rho0;

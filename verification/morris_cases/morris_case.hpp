@@ -1,8 +1,9 @@
 #pragma once
-// The Morris (2000) drop cases (FORMULATION.md §6.3-6.5; issue: Morris cases) and their 3D
-// counterparts (§6.8; issue: beyond Morris): the scene files
-// scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml and
-// scenes/sphere_3d/{static_sphere,oscillating_sphere}.toml run with a chosen
+// The Morris (2000) drop cases (FORMULATION.md §6.3-6.5; issue: Morris cases), their 3D
+// counterparts (§6.8; issue: beyond Morris) and the drops at a density ratio of 1000 (§6.7):
+// the scene files scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml,
+// scenes/sphere_3d/{static_sphere,oscillating_sphere}.toml and
+// scenes/density_ratio/{static_drop,oscillating_drop}.toml run with a chosen
 // surface-tension model, kernel, hdx, resolution and viscosity, and the drop measured every
 // `record_every` steps: pressure jump, parasitic speeds, shape (deformation moment, x
 // semi-axis, quarter-drop centre of mass, equivalent radius) and the sharpness of the interface
@@ -20,7 +21,10 @@
 
 namespace sphst::morris_cases {
 
-enum class DropCase { equilibrium_rod, square_droplet, oscillating_rod, static_sphere, oscillating_sphere };
+enum class DropCase {
+  equilibrium_rod, square_droplet, oscillating_rod, static_sphere, oscillating_sphere,
+  density_ratio_static_drop, density_ratio_oscillating_drop  // scenes/density_ratio (§6.7)
+};
 DropCase parse_drop_case(const std::string& name);
 const char* drop_case_name(DropCase c);
 
@@ -34,12 +38,20 @@ struct DropCaseConfig {
   int particles_across = 50;    // of the unit box: dx = 1 / particles_across (the 3D cases' too)
   std::optional<double> mu;     // both phases; the scene's when not given
   std::optional<double> t_end;  // the scene's when not given
+  // rho_in / rho_out: the outer phase (0) gets the drop's rho0 over this, the drop's bulk modulus
+  // rho0 c^2 and its kinematic viscosity (mu over this). The scene's when not given.
+  std::optional<double> density_ratio;
+  // Morris' mass formulation (particle_volume = "mass_over_density", symmetric pressure) in place
+  // of the scene's: the density-ratio cases' control.
+  bool mass_formulation = false;
   int record_every = 10;
   // Further scene overrides in `sphst run --set` syntax, applied last (a stability study's sigma,
   // sound speed, density or fixed dt: "time.dt=1e-4", "time.allow_unstable_dt=true"). A fixed
   // time.dt is used as it is, whatever the limits; label() does not name these.
   std::vector<std::string> overrides;
-  std::string label() const;  // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50" ("scene" for a kernel or hdx not given)
+  // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50" ("scene" for a kernel or hdx not given), then
+  // "_mu0.05", "_ratio1", "_mass" for a viscosity, density ratio, mass formulation given.
+  std::string label() const;
 };
 
 // A particle has crossed the interface when it lies more than this many dx on the wrong side of
@@ -74,8 +86,9 @@ struct DropCaseResult {
   int dim = 2;
   double radius = 0;   // the nominal radius the pressure-jump regions are measured from
   double support = 0;  // the model's support radius
-  double dx = 0, mu = 0, sigma = 0;
+  double dx = 0, mu = 0, sigma = 0;  // mu: the drop's (phase 1)
   double rho_in = 1, rho_out = 1;  // phase 1's and phase 0's rho0
+  ParticleVolume volume = ParticleVolume::mass_over_density;
   std::vector<DropSample> samples;
   bool blown_up = false;
   std::string blow_up_reason;
