@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "morris_case.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -184,6 +185,45 @@ TEST(MorrisCases, OscillatingSpherePeriodIsTheModeTwoPeriod) {
   EXPECT_NEAR(T0, 0.358484, 1e-6);
   EXPECT_GT(*period, 1.16 * T0);
   EXPECT_LT(*period, 1.48 * T0);
+}
+
+// A density-ratio case with CSF at 25 across (R = 6.25 dx for the static drop), sampled as the
+// study samples it, to t_end.
+DropCaseResult run_density_ratio_case(DropCase drop_case, double t_end, std::optional<double> ratio, bool mass) {
+  DropCaseConfig c;
+  c.drop_case = drop_case;
+  c.model = SurfaceTensionModel::csf;
+  c.particles_across = 25;
+  c.t_end = t_end;
+  c.density_ratio = ratio;
+  c.mass_formulation = mass;
+  c.record_every = study_record_every(c);
+  return run_drop_case(c);
+}
+
+// The static drop at 1:1000 (scenes/density_ratio/static_drop.toml) at 25 across, t = 0.2, with
+// number-density volumes: the jump is within 20 % of sigma/R = 4, the equilibrium rod gate's
+// bound at the same resolution (the rod's CSF error there is +13 %: the volume formulation at
+// ratio 1 is that rod, and at 1:1000 it must converge to the same Laplace jump; a wrong sign, a
+// factor 2 or a half of the force is off by 50 % or more). The same drop at ratio 1 is held to
+// the same bound. The control: Morris' mass summation at 1:1000 gives the light particles next to
+// the drop some 300 times their density (test_flow_building_blocks), a pressure c^2 rho0 x 300 =
+// 1.2e5 against a jump of 4, and must blow up: if it did not, this case would not test what the
+// volume formulation is for.
+TEST(MorrisCases, DensityRatio1000StaticDropPressureJumpIsSigmaOverR) {
+  for (std::optional<double> ratio : {std::optional<double>(), std::optional<double>(1.0)}) {
+    const DropCaseResult r = run_density_ratio_case(DropCase::density_ratio_static_drop, 0.2, ratio, false);
+    ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
+    const double jump = mean_pressure_jump(r, 0.1), expected = laplace_pressure_jump(r);
+    std::printf("%s: rho_in/rho_out %g, pressure jump %.4f (sigma/R %.4f), late max|v| %.3g, %ld steps\n",
+                r.config.label().c_str(), r.rho_in / r.rho_out, jump, expected, late_max_speed(r, 0.1), r.steps);
+    EXPECT_NEAR(r.rho_in / r.rho_out, ratio.value_or(1000.0), 1e-9);
+    EXPECT_EQ(expected, 4.0);
+    EXPECT_NEAR(jump, expected, 0.2 * expected);
+  }
+  const DropCaseResult mass = run_density_ratio_case(DropCase::density_ratio_static_drop, 0.2, std::nullopt, true);
+  std::printf("%s: %s\n", mass.config.label().c_str(), mass.blown_up ? mass.blow_up_reason.c_str() : "ran");
+  EXPECT_TRUE(mass.blown_up);
 }
 
 }  // namespace

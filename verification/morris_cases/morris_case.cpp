@@ -227,6 +227,12 @@ DropCaseResult run_drop_case(const DropCaseConfig& config) {
   return scene.dim == 2 ? run_drop_case<2>(config, scene) : run_drop_case<3>(config, scene);
 }
 
+int study_record_every(const DropCaseConfig& config) {
+  const SceneConfig scene = drop_case_scene(config);
+  const double sound_ratio = scene.phases.at(0).c / scene.phases.at(1).c;
+  return std::max(1, config.particles_across / 10) * std::max(1, static_cast<int>(std::lround(sound_ratio)));
+}
+
 double laplace_pressure_jump(const DropCaseResult& result) { return (result.dim - 1) * result.sigma / result.radius; }
 
 double inviscid_mode2_period(const DropCaseResult& r) {

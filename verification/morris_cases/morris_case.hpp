@@ -105,6 +105,11 @@ SceneConfig drop_case_scene(const DropCaseConfig& config);
 
 DropCaseResult run_drop_case(const DropCaseConfig& config);
 
+// The studies' sampling: every n / 10 steps (n particles across), times the outer phase's sound
+// speed over the drop's (a density-ratio case's steps are that much shorter), so that runs are
+// sampled about equally often per unit time.
+int study_record_every(const DropCaseConfig& config);
+
 // Young-Laplace: sigma / R (2D), 2 sigma / R (3D) (FORMULATION.md §7).
 double laplace_pressure_jump(const DropCaseResult& result);
 

@@ -145,11 +145,7 @@ int main(int argc, char** argv) {
           c.particles_across = n;
           c.mu = mu;
           c.t_end = plan.t_end;
-          // About 10 samples per sound crossing of dx in the drop, as many per unit time whatever
-          // the outer phase's sound speed makes the steps.
-          const SceneConfig scene = drop_case_scene(c);
-          const double sound_ratio = scene.phases.at(0).c / scene.phases.at(1).c;
-          c.record_every = std::max(1, n / 10) * std::max(1, static_cast<int>(std::lround(sound_ratio)));
+          c.record_every = study_record_every(c);
           const DropCaseResult r = run_drop_case(c);
           c = r.config;  // with the kernel and hdx it ran with
           const DropSample& last = r.samples.back();
