@@ -58,11 +58,15 @@ class Study:
 
 MORRIS_CASES = ("oscillating_rod", "equilibrium_rod", "square_droplet")
 SPHERE_CASES = ("oscillating_sphere", "static_sphere")  # morris_study's 3D cases (reports/sphere_report.py)
+DENSITY_RATIO_SCENES = {"density_ratio_static_drop": "scenes/density_ratio/static_drop.toml",  # density_ratio_report.py
+                        "density_ratio_oscillating_drop": "scenes/density_ratio/oscillating_drop.toml"}
 STATIC_SCENE = ("scenes/static_flat_interface.toml",)  # the static-interface cases start from it
 STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
                  inputs=(f"scenes/morris/{c}.toml",), section="morris") for c in MORRIS_CASES] + [
 ] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
           inputs=(f"scenes/sphere_3d/{c}.toml",), section="sphere") for c in SPHERE_CASES] + [
+] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
+          inputs=(scene,), section="density_ratio") for c, scene in DENSITY_RATIO_SCENES.items()] + [
     Study("static_interface", "static_interface", "static_interface_study", ["{dir}"], ["{dir}", "--quick"],
           inputs=STATIC_SCENE, section="static_interface"),
     Study("static_interface_mu", "static_interface", "static_interface_study", ["{dir}", "--base-h", "--mu", "0.01"],
@@ -341,6 +345,7 @@ def main():
     run_section("morris_report.py", [out] + section_dirs["morris"])
     run_section("sphere_report.py", [out] + section_dirs["sphere"])
     run_section("capillary_wave_report.py", [out] + section_dirs["capillary_wave"])
+    run_section("density_ratio_report.py", [out] + section_dirs["density_ratio"])
     accuracy_cost = accuracy_cost_section(out, section_dirs)
     stability = stability_section(out, section_dirs.get("stability", []))
     speed_precision = speed_precision_section(out)
@@ -359,6 +364,7 @@ def main():
     md += ["", (out / "morris.md").read_text(), ""]
     md += [(out / "sphere.md").read_text(), ""]
     md += [(out / "capillary_wave.md").read_text(), ""]
+    md += [(out / "density_ratio.md").read_text(), ""]
     md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
            "![energy](static_interface_energy.png)", ""]
     md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]

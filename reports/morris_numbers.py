@@ -48,8 +48,9 @@ def jump_text(run):
 
 def inviscid_period(run):
     if run.dim == 3:
-        return 2 * math.pi / analytic.drop_oscillation_omega_3d(MODE, run.num("sigma"), RHO, RHO, run.num("radius"))
-    return analytic.drop_oscillation_period_2d(MODE, run.num("sigma"), RHO, RHO, run.num("radius"))
+        return 2 * math.pi / analytic.drop_oscillation_omega_3d(MODE, run.num("sigma"), run.rho_in, run.rho_out,
+                                                                 run.num("radius"))
+    return analytic.drop_oscillation_period_2d(MODE, run.num("sigma"), run.rho_in, run.rho_out, run.num("radius"))
 
 
 def period_error(run, period):

@@ -17,9 +17,11 @@ MODELS = ("csf", "stress", "singularity_free")
 STATUSES = ("ok", "blown_up")
 CASES = ("equilibrium_rod", "square_droplet", "oscillating_rod")  # morris_study's cases and table names
 SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (FORMULATION.md §6.8; reports/sphere_report.py)
+# its density-ratio cases (FORMULATION.md §6.7; reports/density_ratio_report.py)
+DENSITY_RATIO_CASES = ("density_ratio_static_drop", "density_ratio_oscillating_drop")
 DIM = {"static_sphere": 3, "oscillating_sphere": 3}   # 2 for the others
 MODE = 2                    # the oscillating rod's initial field excites mode 2 (FORMULATION.md §6.5)
-RHO = 1.0                   # the oscillating rod's rho_in = rho_out (FORMULATION.md §6.5; not in the CSV)
+RHO = 1.0                   # rho_in = rho_out of a summary written before it held the densities (FORMULATION.md §6.5)
 INVISCID_MU_LIMIT = 0.005   # compare periods with the inviscid T0 only up to this mu (FORMULATION.md §6.5)
 FIT_FROM = 0.02             # the damped-sinusoid fit skips the start-up before this time
 CLOSING_COLUMNS = ("case", "model", "particles_across", "mu", "pressure_jump_error_rel", "capillary_number",
@@ -47,7 +49,29 @@ class Run:
         """The model's name, with the kernel and hdx when they are not Morris's quintic 1.5 (so that
         runs of other schemes are grouped, and their orders computed, apart)."""
         scheme = (self.row["kernel"], float(self.row["hdx"]))
-        return self.row["model"] + ("" if scheme == ("quintic", 1.5) else f" ({scheme[0]} hdx {scheme[1]:g})")
+        return self.row["model"] + ("" if scheme == ("quintic", 1.5) else f" ({scheme[0]} hdx {scheme[1]:g})") + \
+            self.formulation_suffix
+
+    @property
+    def rho_in(self):
+        return self.num("rho_in") if self.row.get("rho_in") else RHO
+
+    @property
+    def rho_out(self):
+        return self.num("rho_out") if self.row.get("rho_out") else RHO
+
+    @property
+    def mass_formulation(self):
+        return self.row.get("particle_volume", "mass_over_density") == "mass_over_density"
+
+    @property
+    def formulation_suffix(self):
+        """'' for Morris' setting (equal densities, mass formulation), else e.g. ' [1:1000, number density]'
+        (the density-ratio cases' three formulations are told apart by it)."""
+        if self.rho_in == self.rho_out and self.mass_formulation:
+            return ""
+        ratio = f"1:{self.rho_in / self.rho_out:g}"
+        return f" [{ratio}, {'mass' if self.mass_formulation else 'number density'}]"
 
     @property
     def key(self):

@@ -201,6 +201,27 @@ class SphereNumbers(unittest.TestCase):
         self.assertIsNone(morris_numbers.viscous_reference(sphere))  # viscous_rod.py is a 2D rod
 
 
+class DensityRatioRuns(unittest.TestCase):
+    def run_of(self, rho_out, volume, n="25"):
+        row = {"case": "density_ratio_oscillating_drop", "model": "csf", "sigma": "1", "radius": "0.2", "mu": "0.005",
+               "kernel": "quintic", "hdx": "1.5", "particles_across": n, "rho_in": "1", "rho_out": rho_out,
+               "particle_volume": volume, "label": f"x{rho_out}{volume}{n}", "status": "ok"}
+        return morris_runs.Run(row)
+
+    def test_the_three_formulations_of_a_configuration_are_three_runs_with_their_own_inviscid_period(self):
+        light, equal = self.run_of("0.001", "inverse_number_density"), self.run_of("1", "inverse_number_density")
+        mass = self.run_of("0.001", "mass_over_density")
+        self.assertEqual(len({light.key, equal.key, mass.key}), 3)
+        self.assertEqual(morris_runs.Run({**light.row, "rho_out": "1", "particle_volume": "mass_over_density"}).model, "csf")
+        # omega^2 = 6 sigma / ((rho_in + rho_out) R^3) (FORMULATION.md §7): the periods scale as sqrt(rho_in + rho_out)
+        self.assertAlmostEqual(morris_numbers.inviscid_period(light) / morris_numbers.inviscid_period(equal),
+                               (1.001 / 2) ** 0.5, places=12)
+        self.assertAlmostEqual(morris_numbers.inviscid_period(equal), 0.32446, places=4)  # FORMULATION.md §7: 0.3245
+        # a summary written before the densities were columns reads as Morris' equal densities
+        old = morris_runs.Run({k: v for k, v in equal.row.items() if k not in ("rho_in", "rho_out", "particle_volume")})
+        self.assertEqual((old.rho_in, old.rho_out, old.model), (1.0, 1.0, "csf"))
+
+
 class Demote(unittest.TestCase):
     def test_a_section_is_shifted_so_its_first_heading_is_at_the_level_asked_and_the_rest_keep_their_depth(self):
         self.assertEqual(make_report.demote_to("# A\ntext\n## B", 2), "## A\ntext\n### B")

@@ -9,7 +9,7 @@
 // static_sphere (pressure jump vs 2 sigma/R; 20/30/40 across, t = 1) and oscillating_sphere
 // (periods against the inviscid 3D mode-2 period; 20/30/40 across, t = 1), and the drops at a
 // density ratio of 1000, density_ratio_static_drop (jump; 25/50 across, t = 0.5) and
-// density_ratio_oscillating_drop (periods; 25/50 across, t = 0.6), each run three ways: the
+// density_ratio_oscillating_drop (periods; 25/50 across, t = 0.6; --quick: t = 0.3), each run three ways: the
 // scene's number-density volumes at 1:1000, the same at ratio 1, and Morris' mass formulation at
 // 1:1000.
 // --quick: the coarsest resolution only, for a fifth of the time (the oscillating rod: all of
@@ -61,7 +61,7 @@ Plan plan_for(DropCase c, bool quick) {
     case DropCase::static_sphere: plan = {{20, 30, 40}, 1.0, 0.3, {std::nullopt}}; break;
     case DropCase::oscillating_sphere: plan = {{20, 30, 40}, 1.0, 1.0, {std::nullopt}}; break;
     case DropCase::density_ratio_static_drop: plan = {{25, 50}, 0.5, 0.2, {std::nullopt}}; break;
-    case DropCase::density_ratio_oscillating_drop: plan = {{25, 50}, 0.6, 0.6, {std::nullopt}}; break;
+    case DropCase::density_ratio_oscillating_drop: plan = {{25, 50}, 0.6, 0.3, {std::nullopt}}; break;
   }
   if (c == DropCase::density_ratio_static_drop || c == DropCase::density_ratio_oscillating_drop)
     plan.formulations = {Formulation{}, Formulation{1.0, false}, Formulation{std::nullopt, true}};
