@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrostatic_column.hpp"
 #include "kernels/kernel.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
@@ -53,14 +54,12 @@ SceneConfig read(const std::string& text) {
   return read_scene_config(doc);
 }
 
-// The isothermal column's exact hydrostatic pressure at height y: dp/dd = g (rho0 + p/c^2) gives
-// p = rho0 c^2 (e^(g d / c^2) - 1) at depth d below the top of a layer of rho0 (p = 0 at the top);
-// a lower layer starts from the upper's pressure at their face: p = (p_face + rho0 c^2) e^(g d / c^2) - rho0 c^2.
+// The exact column at height y (p = 0 at the top, y = 1; c = 10, g = 1): one layer of rho0 = 1, or
+// rho0 = 1 above y = 0.5 on rho0 = 2 below, which starts from the upper layer's pressure at their face.
 Real exact_pressure(Real y, bool two_layers) {
-  const Real c2 = 100, g = 1;
-  auto layer = [&](Real p_top, Real rho0, Real depth) { return (p_top + rho0 * c2) * std::exp(g * depth / c2) - rho0 * c2; };
-  if (!two_layers || y >= 0.5) return layer(0, 1, 1 - y);
-  return layer(layer(0, 1, 0.5), 2, 0.5 - y);
+  using hydrostatic::isothermal_layer_pressure;
+  if (!two_layers || y >= 0.5) return isothermal_layer_pressure(1 - y, 0, 1, 10, 1);
+  return isothermal_layer_pressure(0.5 - y, isothermal_layer_pressure(0.5, 0, 1, 10, 1), 2, 10, 1);
 }
 
 // (1) Wall layers: 5 rows (ceil(support / dx) = ceil(0.09 / 0.02)) below y = 0 and above y = 1,
@@ -77,7 +76,9 @@ TEST(Walls, LayersAndHydrostaticStartMatchTheExactColumn) {
     for (Index a = 0; a < p.owned + p.walls; ++a) {
       const auto s = static_cast<std::size_t>(a);
       const Real y = p.position[s][1];
-      if (a >= p.owned) EXPECT_TRUE(y < 0 || y > 1) << y;
+      if (a >= p.owned) {
+        EXPECT_TRUE(y < 0 || y > 1) << y;
+      }
       const Real exact = exact_pressure(y, two_layers);
       worst = std::max(worst, std::abs(p.pressure[s] - exact));
       const Real rho0 = two_layers && y < 0.5 ? 2.0 : 1.0;
@@ -161,17 +162,6 @@ TEST(Walls, NeighbourListWithWallsMatchesBruteForce) {
   EXPECT_GT(wall_pairs, 0);
 }
 
-// The lattice sum S = sum_b dx^2 W(|x_a - x_b|) of the scene's kernel and h at an interior
-// lattice point: the summation density of a uniform lattice is S rho, not rho.
-Real lattice_sum(const SceneConfig& scene) {
-  return with_kernel<2>(scene.kernel, scene.h(), [&](const auto& kernel) {
-    Real sum = 0;
-    for (int i = -10; i <= 10; ++i)
-      for (int j = -10; j <= 10; ++j) sum += scene.dx * scene.dx * kernel.W(scene.dx * std::hypot(Real(i), Real(j)));
-    return sum;
-  });
-}
-
 // The hydrostatic column (scenes/walls/hydrostatic_column.toml, shortened to t = 1, about 7
 // acoustic crossings H / c) keeps its state:
 // (1) no flow: max |v| stays below 1e-3 sqrt(g H). The runs of the scene give 3e-4 to 5e-4 over
@@ -188,32 +178,17 @@ Real lattice_sum(const SceneConfig& scene) {
 // derived from a Lagrangian (the walls' mass follows their extrapolated pressure), so the total
 // energy is not a discrete invariant with walls.
 TEST(Walls, HydrostaticColumnStaysAtRest) {
-  SceneDocument doc = SceneDocument::load(std::string(SPHST_SOURCE_DIR) + "/scenes/walls/hydrostatic_column.toml");
-  doc.apply_override("time.t_end=1.0");
-  const SceneConfig scene = read_scene_config(doc);
-  Simulation<2> sim(scene, make_particles<2>(scene));
-  const Diagnostics d0 = sim.diagnostics();
-  Real t = 0, worst_speed = 0;
-  while (t < scene.t_end) {
-    const Real dt = std::min<Real>(smallest_limit(sim.time_step_limits(sim.diagnostics().max_speed)).dt, scene.t_end - t);
-    sim.step(dt);
-    t += dt;
-    worst_speed = std::max(worst_speed, sim.diagnostics().max_speed);
-  }
-  const Diagnostics d = sim.diagnostics();
+  const hydrostatic::ColumnResult r = hydrostatic::run_hydrostatic_column(0.02, 1.0, 1);
+  ASSERT_TRUE(r.blow_up.empty()) << r.blow_up;
+  Real worst_speed = 0;
+  for (const hydrostatic::ColumnSample& s : r.samples) worst_speed = std::max(worst_speed, s.max_speed);
   EXPECT_LT(worst_speed, 1e-3);
-  const Real offset = 100 * (lattice_sum(scene) - 1);
-  Real worst_pressure = 0;
-  for (Index a = 0; a < sim.particles().owned; ++a) {
-    const auto s = static_cast<std::size_t>(a);
-    const Real exact = exact_pressure(sim.particles().position[s][1], false) + offset;
-    worst_pressure = std::max(worst_pressure, std::abs(sim.particles().pressure[s] - exact));
-  }
-  EXPECT_LT(worst_pressure, 10 * worst_speed + 2e-4);  // rho0 c max|v| + 2e-4
-  EXPECT_EQ(d.mass, d0.mass);
+  const Real worst_pressure = r.samples.back().max_pressure_error;
+  EXPECT_LT(worst_pressure, r.rho0 * r.c * worst_speed + 2e-4);
+  EXPECT_EQ(r.mass_change, 0.0);
   std::printf("hydrostatic column, t = %.2f: max |v| %.3e, lattice-sum offset %.4f, max |p - p_exact - offset| %.3e, "
-              "energy change %.3e of %.4f\n", t, worst_speed, offset, worst_pressure, d.total_energy() - d0.total_energy(),
-              d0.total_energy());
+              "energy change %.3e of %.4f\n", r.samples.back().t, worst_speed, r.offset, worst_pressure, r.energy_change,
+              r.energy0);
 }
 
 TEST(Walls, SceneRefusesWallsOnAPeriodicAxisAndGravityAlongOne) {
