@@ -2,7 +2,8 @@
 // signals whose answer is known (the period of a damped oscillation, also when it is quantised
 // in steps as the x semi-axis is; the time-averaged pressure jump), and the short gates of the
 // three cases (FORMULATION.md §6.3-6.5): equilibrium rod, square droplet, oscillating rod, and
-// of their 3D counterparts (§6.8): static sphere, oscillating sphere.
+// of their 3D counterparts (§6.8): static sphere, oscillating sphere, and of the drops at a
+// density ratio of 1000 (§6.7).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -224,6 +225,38 @@ TEST(MorrisCases, DensityRatio1000StaticDropPressureJumpIsSigmaOverR) {
   const DropCaseResult mass = run_density_ratio_case(DropCase::density_ratio_static_drop, 0.2, std::nullopt, true);
   std::printf("%s: %s\n", mass.config.label().c_str(), mass.blown_up ? mass.blow_up_reason.c_str() : "ran");
   EXPECT_TRUE(mass.blown_up);
+}
+
+// The oscillating drop at 1:1000 against the same drop at ratio 1, CSF, 25 across (R = 5 dx),
+// t = 0.6 (the study's runs): the inviscid mode-2 period scales as sqrt(rho_in + rho_out), so
+// T(1:1000) / T(1:1) = sqrt(1.001 / 2) = 0.7075 (FORMULATION.md §7). At this resolution each
+// period is 45-50 % long, but the ratio is what tests the density ratio: the study's ratios are
+// 0.680 and 0.688 at 25 and 50 across (it moves 1.2 % with resolution), and the viscous
+// lengthening differs between the two (at most the ratio-1 drop's +6 % of viscous_rod.py: the
+// light fluid's viscosity is a thousandth). Bound: 0.7075 within 10 %, above 6 % plus twice the
+// resolution change. It fails when the light fluid acts with an effective density above 0.21
+// (sqrt((1 + 0.21) / 2) = 0.778), as a smeared mass-summation density would make it, and when the
+// period does not shorten at all (ratio 1).
+TEST(MorrisCases, DensityRatio1000OscillatingDropPeriodScalesWithTheDensities) {
+  double period[2] = {0, 0};
+  int i = 0;
+  for (std::optional<double> ratio : {std::optional<double>(), std::optional<double>(1.0)}) {
+    const DropCaseResult r = run_density_ratio_case(DropCase::density_ratio_oscillating_drop, 0.6, ratio, false);
+    ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
+    std::vector<double> t, deformation;
+    for (const DropSample& s : r.samples) {
+      t.push_back(s.t);
+      deformation.push_back(s.deformation);
+    }
+    const auto T = period_from_crossings(t, deformation);
+    ASSERT_TRUE(T) << r.config.label() << ": no oscillation of the deformation moment";
+    period[i++] = *T;
+    std::printf("%s: period %.4f (inviscid %.4f, %+.1f %%), %ld steps\n", r.config.label().c_str(), *T,
+                inviscid_mode2_period(r), 100 * (*T / inviscid_mode2_period(r) - 1), r.steps);
+  }
+  const double expected = std::sqrt(1.001 / 2);
+  std::printf("T(1:1000) / T(1:1) = %.4f (inviscid %.4f)\n", period[0] / period[1], expected);
+  EXPECT_NEAR(period[0] / period[1], expected, 0.1 * expected);
 }
 
 }  // namespace
