@@ -51,6 +51,15 @@ function(sphst_case_library target folder)
   target_compile_definitions(${target} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
+# A case's study program: the executable `name` built from `source` on the case library, and its
+# study test study.`test` (label "study", not run by CI) writing build/studies/`test`.
+function(sphst_study_program name library source test)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${library})
+  add_test(NAME study.${test} COMMAND ${name} ${CMAKE_BINARY_DIR}/studies/${test})
+  set_tests_properties(study.${test} PROPERTIES LABELS study)
+endfunction()
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/studies/studies.cmake)

@@ -2,10 +2,7 @@
 # gate (test_capillary_wave.cpp) and the study program (label "study"), and the check that the
 # reference table the C++ reads is what reference/capillary_wave_table.py writes from the scene.
 sphst_case_library(sphst_capillary_wave capillary_wave capillary_wave/capillary_wave_case.cpp)
-add_executable(capillary_wave_study capillary_wave/study_main.cpp)
-target_link_libraries(capillary_wave_study PRIVATE sphst_capillary_wave)
-add_test(NAME study.capillary_wave COMMAND capillary_wave_study ${CMAKE_BINARY_DIR}/studies/capillary_wave)
-set_tests_properties(study.capillary_wave PROPERTIES LABELS study)
+sphst_study_program(capillary_wave_study sphst_capillary_wave capillary_wave/study_main.cpp capillary_wave)
 target_link_libraries(test_capillary_wave PRIVATE sphst_capillary_wave)
 add_test(NAME reference.capillary_wave_table COMMAND ${Python3_EXECUTABLE} reference/capillary_wave_table.py --check
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
