@@ -17,15 +17,12 @@ import pathlib
 import sys
 from collections import defaultdict
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent  # noqa: E402
-from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of  # noqa: E402
-from morris_tables import table  # noqa: E402
+from figures import finish, plt
+from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent
+from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
+from morris_tables import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
 
@@ -148,11 +145,7 @@ def plot_static(runs, path):
         ax.axhline(expected_jump(runs[0]), color="k", lw=1, ls=":", label="σ/R")
         ax.set(title=f"{model}: number density", xlabel="t", ylabel="Δp")
         ax.set_ylim(0, 2.5 * expected_jump(runs[0]))
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, [ax for ax, _ in axes])
 
 
 def plot_oscillation(runs, path):
@@ -164,11 +157,7 @@ def plot_oscillation(runs, path):
                 ax.plot(r.series["t"] / t0, d / np.max(np.abs(d)), style, lw=1, label=f"1:{ratio:g}, {r.n} across")
         ax.plot(np.linspace(0, 3, 300), np.sin(2 * np.pi * np.linspace(0, 3, 300)), "k:", lw=1, label="sin(2π t/T0)")
         ax.set(title=f"{model}: number density", xlabel="t / T0 (each run's own)", ylabel="D / max abs(D)")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, [ax for ax, _ in axes])
 
 
 def main():

@@ -14,14 +14,11 @@ import math
 import pathlib
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from morris_tables import table  # noqa: E402
-from study_io import read_rows, table_path  # noqa: E402
+from figures import finish, plt
+from morris_tables import table
+from study_io import read_rows, table_path
 
 
 def read_runs(folders):
@@ -72,12 +69,7 @@ def plot(runs, path):
             right.plot(error, y, ".", color=f"C{i}", ms=2, label=label)
     left.set(xlabel="t", ylabel="max abs(v) / sqrt(g H)", title="Spurious speed")
     right.set(xlabel="p - p_exact - c²ρ0(S - 1) at t_end", ylabel="y", title="Pressure against the exact column")
-    for ax in (left, right):
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, (left, right))
 
 
 def main():

@@ -123,12 +123,7 @@ TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
   c.record_every = 5;  // the study's n / 10
   const DropCaseResult r = run_drop_case(c);
   ASSERT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
-  std::vector<double> t, deformation;
-  for (const DropSample& s : r.samples) {
-    t.push_back(s.t);
-    deformation.push_back(s.deformation);
-  }
-  const auto period = period_from_crossings(t, deformation);
+  const auto period = sample_period(r, &DropSample::deformation);
   ASSERT_TRUE(period) << c.label() << ": no oscillation of the deformation moment";
   std::printf("%s: period %.4f (viscous reference %.4f, %+.1f %%)\n", c.label().c_str(), *period, viscous_period,
               100 * (*period / viscous_period - 1));
@@ -173,12 +168,7 @@ TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
 TEST(MorrisCases, OscillatingSpherePeriodIsTheModeTwoPeriod) {
   const DropCaseResult r = run_sphere_case(DropCase::oscillating_sphere, 1.0);
   ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
-  std::vector<double> t, deformation;
-  for (const DropSample& s : r.samples) {
-    t.push_back(s.t);
-    deformation.push_back(s.deformation);
-  }
-  const auto period = period_from_crossings(t, deformation);
+  const auto period = sample_period(r, &DropSample::deformation);
   ASSERT_TRUE(period) << r.config.label() << ": no oscillation of the deformation moment";
   const double T0 = inviscid_mode2_period(r);
   std::printf("%s: period %.4f (inviscid 3D mode 2 %.4f, %+.1f %%)\n", r.config.label().c_str(), *period, T0,
@@ -243,12 +233,7 @@ TEST(MorrisCases, DensityRatio1000OscillatingDropPeriodScalesWithTheDensities) {
   for (std::optional<double> ratio : {std::optional<double>(), std::optional<double>(1.0)}) {
     const DropCaseResult r = run_density_ratio_case(DropCase::density_ratio_oscillating_drop, 0.6, ratio, false);
     ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
-    std::vector<double> t, deformation;
-    for (const DropSample& s : r.samples) {
-      t.push_back(s.t);
-      deformation.push_back(s.deformation);
-    }
-    const auto T = period_from_crossings(t, deformation);
+    const auto T = sample_period(r, &DropSample::deformation);
     ASSERT_TRUE(T) << r.config.label() << ": no oscillation of the deformation moment";
     period[i++] = *T;
     std::printf("%s: period %.4f (inviscid %.4f, %+.1f %%), %ld steps\n", r.config.label().c_str(), *T,

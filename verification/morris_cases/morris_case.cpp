@@ -284,4 +284,10 @@ std::optional<double> period_from_crossings(const std::vector<double>& t, const 
   return 2 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
 }
 
+std::optional<double> sample_period(const DropCaseResult& result, double DropSample::*quantity) {
+  std::vector<double> t, y;
+  for (const DropSample& s : result.samples) t.push_back(s.t), y.push_back(s.*quantity);
+  return period_from_crossings(t, y);
+}
+
 }  // namespace sphst::morris_cases

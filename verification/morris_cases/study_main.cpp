@@ -151,18 +151,11 @@ int main(int argc, char** argv) {
           const DropSample& last = r.samples.back();
           const double t_late = 0.5 * last.t;  // the second half of the run: past the start-up transient
           const double late_speed = late_max_speed(r, t_late), Ca = capillary_number(r, t_late);
-          std::vector<double> t, deformation, quarter, semi_axis;
-          for (const DropSample& s : r.samples) {
-            t.push_back(s.t);
-            deformation.push_back(s.deformation);
-            quarter.push_back(s.quarter_com_x);
-            semi_axis.push_back(s.x_semi_axis);
-          }
           const double jump = mean_pressure_jump(r, t_late), expected = laplace_pressure_jump(r);
           const bool oscillating = drop_case == DropCase::oscillating_rod || drop_case == DropCase::oscillating_sphere ||
                                    drop_case == DropCase::density_ratio_oscillating_drop;
-          const auto T_D = period_from_crossings(t, deformation), T_Q = period_from_crossings(t, quarter),
-                     T_X = period_from_crossings(t, semi_axis);
+          const auto T_D = sample_period(r, &DropSample::deformation), T_Q = sample_period(r, &DropSample::quarter_com_x),
+                     T_X = sample_period(r, &DropSample::x_semi_axis);
           std::printf("%-48s %-8s t %.3f  dp %.4f (Laplace %.4f)  vmax(late) %.3e  Ca %.2e  R_eq %.4f  corner %.4f  "
                       "T_D %s  %.0f s\n",
                       c.label().c_str(), r.blown_up ? "BLOWN_UP" : "ok", last.t, jump, expected, late_speed,
