@@ -73,6 +73,25 @@ def box_error_floor(row, t_end):
     return float(np.sqrt(np.mean((prosperetti_amplitude(t, 1.0, **shifted) - prosperetti_amplitude(t, 1.0, **p)) ** 2)))
 
 
+def late_growth_sentences(runs, factor=3.0):
+    """Runs whose largest speed over the last 40 % of the run exceeds `factor` times the largest over the
+    first 30 %: a wave released from rest only decays, so such growth is an instability, whatever the
+    rms error says."""
+    lines = []
+    for (label, t_end), (row, series) in sorted(runs.items()):
+        if not series:
+            continue
+        t = [float(s["t"]) for s in series]
+        speed = [float(s["max_speed"]) for s in series]
+        early = max((v for tt, v in zip(t, speed) if tt <= 0.3 * t_end), default=0.0)
+        late = max((v for tt, v in zip(t, speed) if tt >= 0.6 * t_end), default=0.0)
+        if early > 0 and late > factor * early:
+            lines.append(f"{row['model']} at {row['resolution']} per wavelength (to t = {t_end:g}): max abs(v) grows from "
+                         f"{early:.3g} (t ≤ {0.3 * t_end:.2g}) to {late:.3g} (t ≥ {0.6 * t_end:.2g}): an instability, not "
+                         "the decaying wave.")
+    return lines
+
+
 def section(runs):
     table, blown = by_model(runs)
     md = ["## Capillary wave against Prosperetti (1981)", ""]
@@ -117,6 +136,7 @@ def section(runs):
             findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {', '.join(map(str, ns))} per wavelength: "
                             "does NOT converge "
                             "monotonically towards Prosperetti's solution.")
+    findings += late_growth_sentences(runs)
     for t_end in ends:
         row = next(iter(next(rows for key, rows in table.items() if key[1] == t_end).values()))
         findings.append(f"To t = {t_end:g}: the periodic box's own error (the band's varicose mode, omega^2 lowered by coth(pi) "
