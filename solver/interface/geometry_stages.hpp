@@ -11,7 +11,8 @@
 //   compute_curvature<Form>      volume, unit_normal, reliable -> kappa               R 4.11/4.12/4.15-4.17, Adami 2010
 // the general gradient operators behind the normals (raw and difference form, Bonet-Lok
 // corrected), and the two stages in order: compute_interface_normals, compute_interface_geometry.
-// Every stage's kernel brings its own h. W and F vanish from kernel.support() on, so one cell
+// The colour is the particles' (0 on phase 0, 1 elsewhere) unless a stage is given another one
+// (one phase's colour C_k in a scene with three or more phases). Every stage's kernel brings its own h. W and F vanish from kernel.support() on, so one cell
 // grid built for the largest support in use serves every stage; a smaller one is refused.
 // Loops run over the owned particles and write only their own particle.
 #include <Eigen/LU>
@@ -43,17 +44,24 @@ void compute_volumes(const Particles<Dim>& p, InterfaceFields<Dim>& g) {
   });
 }
 
+// The colour a stage uses: `color` when given, else the particles' p.color.
+template <int Dim>
+std::span<const Real> stage_color(const Particles<Dim>& p, std::span<const Real> color) {
+  return color.empty() ? std::span<const Real>(p.color) : color;
+}
+
 // Smoothed colour c~_a = sum_b V_b c_b W_ab (R 4.9).
 template <class K, class Neighbours>
 void compute_smoothed_color(const Particles<K::dim>& p, const Neighbours& neighbours, const K& kernel,
-                            InterfaceFields<K::dim>& g) {
+                            InterfaceFields<K::dim>& g, std::span<const Real> color = {}) {
   constexpr int Dim = K::dim;
   require_support(neighbours, kernel);
+  const std::span<const Real> c = stage_color(p, color);
   gather<Dim>(
       neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Real(0),
       [&](Real& sum, Index, Index b, const Vec<Dim>&, Real r) {
         const auto sb = static_cast<std::size_t>(b);
-        sum += smoothed_color_term(g.volume[sb], p.color[sb], kernel.W(r));
+        sum += smoothed_color_term(g.volume[sb], c[sb], kernel.W(r));
       },
       [&](Index a, Real sum) { g.color_smoothed[static_cast<std::size_t>(a)] = sum; });
 }
@@ -107,8 +115,8 @@ void difference_gradient(const Particles<K::dim>& p, const Neighbours& neighbour
 // Raw normal n_a = sum_b V_b c_b grad_a W_ab (R 4.8).
 template <class K, class Neighbours>
 void compute_raw_normals(const Particles<K::dim>& p, const Neighbours& neighbours, const K& kernel,
-                         InterfaceFields<K::dim>& g) {
-  raw_gradient(p, neighbours, kernel, std::span<const Real>(g.volume), std::span<const Real>(p.color),
+                         InterfaceFields<K::dim>& g, std::span<const Real> color = {}) {
+  raw_gradient(p, neighbours, kernel, std::span<const Real>(g.volume), stage_color(p, color),
                std::span<Vec<K::dim>>(g.normal));
 }
 
@@ -170,18 +178,19 @@ decltype(auto) with_curvature_form(CurvatureForm form, Fn&& fn) {
 // The normal stage with kernel_normal (its h is the stage's): volumes, smoothed colour, the
 // normal in the given form, |n|, reliability with eps = reliable_eps / h and unit normals. With
 // bonet_lok_corrected the difference-form normal is multiplied by L_a (a comparison the
-// geometry study makes; no scene key selects it); the raw form has no such correction.
+// geometry study makes; no scene key selects it); the raw form has no such correction. `color`:
+// see stage_color.
 template <class K, class Neighbours>
 void compute_interface_normals(const Particles<K::dim>& p, const Neighbours& neighbours, const K& kernel_normal,
                                NormalForm form, Real reliable_eps, InterfaceFields<K::dim>& g,
-                               bool bonet_lok_corrected = false) {
+                               bool bonet_lok_corrected = false, std::span<const Real> color = {}) {
   if (bonet_lok_corrected && form != NormalForm::difference)
     throw std::invalid_argument("compute_interface_normals: the Bonet-Lok correction applies to the difference form");
   g.resize(p.size());
   compute_volumes(p, g);
-  compute_smoothed_color(p, neighbours, kernel_normal, g);
+  compute_smoothed_color(p, neighbours, kernel_normal, g, color);
   switch (form) {
-    case NormalForm::raw: compute_raw_normals(p, neighbours, kernel_normal, g); break;
+    case NormalForm::raw: compute_raw_normals(p, neighbours, kernel_normal, g, color); break;
     case NormalForm::difference: compute_difference_normals(p, neighbours, kernel_normal, g, bonet_lok_corrected); break;
   }
   finish_normals(p.owned, reliable_eps, kernel_normal.h(), g);
@@ -189,13 +198,13 @@ void compute_interface_normals(const Particles<K::dim>& p, const Neighbours& nei
 
 // The whole geometry: the normal stage with kernel_normal and the normal form and reliable_eps
 // of config, then the curvature form of config with kernel_curvature. `neighbours` must reach
-// the larger of the two supports.
+// the larger of the two supports. `color`: see stage_color.
 template <class K, class Neighbours>
 void compute_interface_geometry(const Particles<K::dim>& p, const Neighbours& neighbours, const K& kernel_normal,
                                 const K& kernel_curvature, const InterfaceConfig& config,
-                                InterfaceFields<K::dim>& g) {
+                                InterfaceFields<K::dim>& g, std::span<const Real> color = {}) {
   require_support(neighbours, kernel_curvature);  // before any work, as the normal stage checks its own
-  compute_interface_normals(p, neighbours, kernel_normal, config.normal, config.reliable_eps, g);
+  compute_interface_normals(p, neighbours, kernel_normal, config.normal, config.reliable_eps, g, false, color);
   with_curvature_form(config.curvature, [&]<class Form>() {
     compute_curvature<Form>(p, neighbours, kernel_curvature, g);
   });

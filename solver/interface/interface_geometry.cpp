@@ -21,10 +21,10 @@ namespace {
 
 template <int Dim, class Neighbours>
 void scene_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const Neighbours& neighbours,
-                              InterfaceFields<Dim>& fields) {
+                              InterfaceFields<Dim>& fields, std::span<const Real> color) {
   with_kernel<Dim>(scene.kernel, normal_stage_h(scene), [&](const auto& kernel_normal) {
     const std::decay_t<decltype(kernel_normal)> kernel_curvature(curvature_stage_h(scene));
-    compute_interface_geometry(particles, neighbours, kernel_normal, kernel_curvature, scene.interface, fields);
+    compute_interface_geometry(particles, neighbours, kernel_normal, kernel_curvature, scene.interface, fields, color);
   });
 }
 
@@ -32,23 +32,24 @@ void scene_interface_geometry(const SceneConfig& scene, const Particles<Dim>& pa
 
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const CellGrid<Dim>& grid,
-                                InterfaceFields<Dim>& fields) {
-  scene_interface_geometry(scene, particles, grid, fields);
+                                InterfaceFields<Dim>& fields, std::span<const Real> color) {
+  scene_interface_geometry(scene, particles, grid, fields, color);
 }
 
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles,
-                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields) {
-  scene_interface_geometry(scene, particles, neighbours, fields);
+                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields,
+                                std::span<const Real> color) {
+  scene_interface_geometry(scene, particles, neighbours, fields, color);
 }
 
 template void compute_interface_geometry<2>(const SceneConfig&, const Particles<2>&, const CellGrid<2>&,
-                                            InterfaceFields<2>&);
+                                            InterfaceFields<2>&, std::span<const Real>);
 template void compute_interface_geometry<3>(const SceneConfig&, const Particles<3>&, const CellGrid<3>&,
-                                            InterfaceFields<3>&);
+                                            InterfaceFields<3>&, std::span<const Real>);
 template void compute_interface_geometry<2>(const SceneConfig&, const Particles<2>&, const NeighbourList<2>&,
-                                            InterfaceFields<2>&);
+                                            InterfaceFields<2>&, std::span<const Real>);
 template void compute_interface_geometry<3>(const SceneConfig&, const Particles<3>&, const NeighbourList<3>&,
-                                            InterfaceFields<3>&);
+                                            InterfaceFields<3>&, std::span<const Real>);
 
 }  // namespace sphst

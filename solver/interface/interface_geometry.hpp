@@ -2,6 +2,8 @@
 // Interface geometry of a scene (FORMULATION.md §3): the run-time choices of the scene (kernel,
 // per-stage hdx, normal and curvature forms, reliable_eps) dispatched once into the templated
 // stages of geometry_stages.hpp. The entry point for `sphst geometry` and for the time loop.
+#include <span>
+
 #include "interface/interface_fields.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
@@ -21,12 +23,14 @@ Real interface_support(const SceneConfig& scene);
 // Computes every field of `fields` (resized to the particles) for the owned particles, which
 // must be in the order of the last grid.build() (the grid's, or the one the list was built
 // from). Throws std::invalid_argument if the search radius is smaller than
-// interface_support(scene).
+// interface_support(scene). The colour is the particles' unless `color` is given (one value per
+// particle: the colour C_k of one phase in a scene with three or more phases).
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles, const CellGrid<Dim>& grid,
-                                InterfaceFields<Dim>& fields);
+                                InterfaceFields<Dim>& fields, std::span<const Real> color = {});
 template <int Dim>
 void compute_interface_geometry(const SceneConfig& scene, const Particles<Dim>& particles,
-                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields);
+                                const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& fields,
+                                std::span<const Real> color = {});
 
 }  // namespace sphst

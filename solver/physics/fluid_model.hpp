@@ -29,7 +29,9 @@ struct Rates : NamedArrays<Rates<Dim>> {
   std::vector<Vec<Dim>> shifting_velocity;  // particle shifting only: added to v when moving particles
   std::vector<Real> energy_rate;        // thermal energy equation only
   std::vector<Real> force_pressure;     // the pressure the pressure force sees, when a model replaces p (p*)
-  InterfaceFields<Dim> interface;       // colour, normals, curvature: surface tension only
+  InterfaceFields<Dim> interface;       // colour, normals, curvature: two-phase surface tension only
+  std::vector<InterfaceFields<Dim>> phase_interface;  // three or more phases: the geometry of each phase's colour C_k
+  std::vector<Real> phase_color;        // three or more phases: C_k of the phase being computed (scratch, not state)
   Real max_acceleration = 0;            // max |a| over owned particles, for the force limit
 
   // Every per-particle array, the interface geometry's included: see NamedArrays.
@@ -39,6 +41,10 @@ struct Rates : NamedArrays<Rates<Dim>> {
     fn("shifting_velocity", r.shifting_velocity); fn("energy_rate", r.energy_rate);
     fn("force_pressure", r.force_pressure);
     r.interface.for_each_array([&](const char* name, auto& array) { fn((std::string("interface.") + name).c_str(), array); });
+    for (std::size_t k = 0; k < r.phase_interface.size(); ++k)
+      r.phase_interface[k].for_each_array([&](const char* name, auto& array) {
+        fn(("phase_interface." + std::to_string(k) + "." + name).c_str(), array);
+      });
   }
 };
 
@@ -57,8 +63,9 @@ class FluidModel {
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }
   bool has_surface_tension() const { return surface_tension_ != nullptr; }
-  // Capillary limit (FORMULATION.md §5) with rho_avg the mean of the two phases' rho0; unbounded
-  // without surface tension.
+  // Capillary limit (FORMULATION.md §5) with rho_avg the mean of the two phases' rho0 (with three
+  // or more phases: of the worst pair, surface_tension/phase_wise.hpp); unbounded without surface
+  // tension.
   Real capillary_time_step() const;
 
   // Sizes the rate arrays and the particles' optional arrays this model uses.
@@ -75,7 +82,8 @@ class FluidModel {
   Real compressional_energy(const Particles<Dim>& particles) const;
   // -sum m g . x over owned particles (0 without gravity).
   Real potential_energy(const Particles<Dim>& particles) const;
-  // sigma sum V |n| from the last evaluation's geometry (0 without surface tension).
+  // sigma sum V |n| from the last evaluation's geometry (three or more phases: sum_k sigma_k
+  // sum V |n_k|; 0 without surface tension).
   Real surface_energy(const Particles<Dim>& particles, const Rates<Dim>& rates) const;
 
  private:

@@ -14,6 +14,7 @@
 #include "interface/interface_geometry.hpp"
 #include "physics/sweep.hpp"
 #include "physics/wall_boundary.hpp"
+#include "surface_tension/phase_wise.hpp"
 #include "surface_tension/surface_tension.hpp"
 #include "surface_tension/surface_tension_pairs.hpp"
 
@@ -176,13 +177,12 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelE
 template <int Dim>
 Real FluidModel<Dim>::capillary_time_step() const {
   if (!has_surface_tension()) return std::numeric_limits<Real>::infinity();
-  const Real rho_avg = 0.5 * (eos_.rho0[0] + eos_.rho0[1]);
-  return capillary_time_step_limit(h_, rho_avg, scene_.physics.surface_tension.sigma);
+  return sphst::capillary_time_step(scene_, h_);
 }
 
 template <int Dim>
 Real FluidModel<Dim>::surface_energy(const Particles<Dim>& p, const Rates<Dim>& rates) const {
-  return has_surface_tension() ? sphst::surface_energy(p, rates.interface, scene_.physics.surface_tension.sigma) : 0;
+  return has_surface_tension() ? sphst::surface_energy<Dim>(scene_, p, rates.interface, rates.phase_interface) : 0;
 }
 
 template <int Dim>
@@ -197,7 +197,13 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
     if (p.internal_energy.empty()) p.internal_energy.assign(n, 0);
   }
   if (has_surface_tension()) {
-    rates.interface.resize(p.size());
+    if (scene_.physics.surface_tension_phases.multiphase()) {
+      rates.phase_interface.resize(scene_.phases.size());
+      for (InterfaceFields<Dim>& fields : rates.phase_interface) fields.resize(p.size());
+      rates.phase_color.assign(n, 0);
+    } else {
+      rates.interface.resize(p.size());
+    }
     if (surface_tension_->force_pressure) rates.force_pressure.assign(n, 0);
   }
 }
@@ -210,7 +216,10 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] { fluid_detail::density_summation_sweep(kernel, neighbours, p); });
     if (has_surface_tension())
-      timers.time("interface", [&] { compute_interface_geometry(scene_, p, neighbours, rates.interface); });
+      timers.time("interface", [&] {
+        compute_surface_tension_geometry<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface,
+                                              rates.phase_color);
+      });
     timers.time("pressure", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
@@ -219,12 +228,14 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     });
     if (p.walls > 0)
       timers.time("walls", [&] { update_wall_particles(kernel, *fluid_grid, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
-    const SurfaceTensionInputs<Dim> st_inputs{p, neighbours, rates.interface, scene_, scene_.physics.surface_tension.sigma};
+    const auto for_each_st_input = [&](auto&& fn) {
+      for_each_surface_tension_input<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface, fn);
+    };
     if (surface_tension_ && surface_tension_->force_pressure)
       timers.time("surface_tension", [&] {
-        surface_tension_->force_pressure(st_inputs, rates.force_pressure);
-        const auto walls = p.pressure.begin() + p.owned;  // walls feel p: no interface reaches them
-        std::copy(walls, walls + p.walls, rates.force_pressure.begin() + p.owned);
+        // p* starts from p (walls keep it: no interface reaches them), each geometry replaces it in turn.
+        std::copy(p.pressure.begin(), p.pressure.end(), rates.force_pressure.begin());
+        for_each_st_input([&](const SurfaceTensionInputs<Dim>& in) { surface_tension_->force_pressure(in, rates.force_pressure); });
       });
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
@@ -242,7 +253,9 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
                                      scene_.interface.reliable_eps, rates);
       });
     if (surface_tension_)
-      timers.time("surface_tension", [&] { surface_tension_->add_acceleration(st_inputs, rates.acceleration); });
+      timers.time("surface_tension", [&] {
+        for_each_st_input([&](const SurfaceTensionInputs<Dim>& in) { surface_tension_->add_acceleration(in, rates.acceleration); });
+      });
   });
   const bool gravity = scene_.physics.has_gravity();
   Real a_max = 0;  // a fixed-order reduction

@@ -1,12 +1,68 @@
 #include "scene/physics_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "scene/scene_config.hpp"
 #include "scene/value_checks.hpp"
+#include "surface_tension/phase_decomposition.hpp"
 #include "surface_tension/surface_tension.hpp"
 
 namespace sphst {
+
+namespace {
+
+constexpr const char* pair_key = "physics.surface_tension.pair";
+
+// Three or more phases: one [[physics.surface_tension.pair]] per pair of phases (phases = [i, j],
+// sigma >= 0), each exactly once, and their phase-wise decomposition (phase_decomposition.hpp).
+void read_surface_tension_pairs(SceneDocument& doc, SceneConfig& config) {
+  using namespace scene_checks;
+  SurfaceTensionPhases& st = config.physics.surface_tension_phases;
+  const int phases = static_cast<int>(config.phases.size());
+  const std::string count_rule = std::to_string(phases) + " phases need one table per pair of phases (" +
+                                 std::to_string(phases * (phases - 1) / 2) + " tables)";
+  if (doc.has("physics.surface_tension.sigma"))
+    doc.fail("physics.surface_tension.sigma", "a scene with " + count_rule +
+                                                  " [[physics.surface_tension.pair]] with phases = [i, j] and sigma, not one sigma");
+  const std::size_t count = doc.table_array_size(pair_key);
+  if (count == 0) doc.fail(pair_key, "missing: " + count_rule);
+  std::vector<std::vector<bool>> seen(static_cast<std::size_t>(phases), std::vector<bool>(static_cast<std::size_t>(phases)));
+  for (std::size_t n = 0; n < count; ++n) {
+    const std::string table = std::string(pair_key) + "." + std::to_string(n);
+    const std::string phases_key = key_in(table, "phases");
+    const auto ij = doc.get<std::vector<std::int64_t>>(phases_key);
+    if (ij.size() != 2) doc.fail(phases_key, "expected two phase indices [i, j], got " + std::to_string(ij.size()));
+    for (std::int64_t k : ij)
+      if (k < 0 || k >= phases)
+        doc.fail(phases_key, "phase index " + std::to_string(k) + " is out of range 0.." + std::to_string(phases - 1));
+    if (ij[0] == ij[1]) doc.fail(phases_key, "the two phases must differ (got [" + std::to_string(ij[0]) + ", " + std::to_string(ij[1]) + "])");
+    const SurfaceTensionPair pair{static_cast<int>(ij[0]), static_cast<int>(ij[1]), non_negative(doc, key_in(table, "sigma"))};
+    auto&& slot = seen[static_cast<std::size_t>(std::min(pair.i, pair.j))][static_cast<std::size_t>(std::max(pair.i, pair.j))];
+    if (slot) doc.fail(phases_key, "pair [" + std::to_string(pair.i) + ", " + std::to_string(pair.j) + "] is given more than once");
+    slot = true;
+    st.pairs.push_back(pair);
+  }
+  for (int i = 0; i < phases; ++i)
+    for (int j = i + 1; j < phases; ++j)
+      if (!seen[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)])
+        doc.fail(pair_key, "pair [" + std::to_string(i) + ", " + std::to_string(j) + "] is missing: " + count_rule);
+  try {
+    st.phase_sigma = phase_wise_sigma(phases, st.pairs);
+  } catch (const std::invalid_argument& error) {
+    doc.fail(pair_key, error.what());
+  }
+  for (int k = 0; k < config.dim; ++k)
+    if (config.walls[static_cast<std::size_t>(k)])
+      doc.fail("domain.walls", "three-phase surface tension with walls is not supported (a wall particle extrapolates "
+                               "one colour, not one per phase)");
+}
+
+}  // namespace
 
 void read_physics_config(SceneDocument& doc, SceneConfig& config) {
   using namespace scene_checks;
@@ -51,12 +107,19 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
     }
   }
   if (st.model != SurfaceTensionModel::none) {
-    st.sigma = positive(doc, "physics.surface_tension.sigma");
-    if (config.phases.size() != 2)
-      doc.fail("physics.surface_tension.model", "two-phase surface tension needs exactly two [[phase]] tables (got " +
+    if (config.phases.size() < 2)
+      doc.fail("physics.surface_tension.model", "surface tension needs at least two [[phase]] tables (got " +
                                                     std::to_string(config.phases.size()) + ")");
-  } else if (doc.has("physics.surface_tension.sigma")) {
-    doc.fail("physics.surface_tension.sigma", "applies only with a surface-tension model");
+    if (config.phases.size() == 2) {
+      st.sigma = positive(doc, "physics.surface_tension.sigma");
+      if (doc.has(pair_key))
+        doc.fail(pair_key, "applies only to three or more phases (two phases give sigma)");
+    } else {
+      read_surface_tension_pairs(doc, config);
+    }
+  } else {
+    for (const char* key : {"physics.surface_tension.sigma", pair_key})
+      if (doc.has(key)) doc.fail(key, "applies only with a surface-tension model");
   }
   if (st.model == SurfaceTensionModel::stress) st.stabilised = doc.get_or<bool>("physics.surface_tension.stabilised", false);
   else if (doc.has("physics.surface_tension.stabilised"))

@@ -2,6 +2,7 @@
 // Flow-physics choices of a scene (FORMULATION.md §2, §5): [physics] and the [time] keys of
 // the integrator. Each term is selectable and absent from the step when not selected.
 #include <array>
+#include <vector>
 
 #include "core/types.hpp"
 
@@ -28,11 +29,28 @@ inline constexpr SurfaceTensionModel SurfaceTensionModel::csf{0};               
 inline constexpr SurfaceTensionModel SurfaceTensionModel::stress{1};            // R 4.19-4.22
 inline constexpr SurfaceTensionModel SurfaceTensionModel::singularity_free{2};  // R 4.23-4.25
 
+// One [[physics.surface_tension.pair]] of a scene with three or more phases: the coefficient of
+// the interface between phases i and j.
+struct SurfaceTensionPair {
+  int i = 0, j = 0;
+  Real sigma = 0;
+};
+
 // [physics] surface_tension = { model = ..., sigma = ..., stabilised = ... } (FORMULATION.md §4).
+// Two phases give sigma; three or more give pairs (SurfaceTensionPhases).
 struct SurfaceTensionConfig {
   SurfaceTensionModel model = SurfaceTensionModel::none;
-  Real sigma = 0;           // surface-tension coefficient (> 0 unless model = "none")
+  Real sigma = 0;           // two phases: surface-tension coefficient (> 0 unless model = "none")
   bool stabilised = false;  // stress model only: S* = S - I max(delta_s) (R 4.22)
+};
+
+// Three or more phases: [[physics.surface_tension.pair]], one per pair of phases, and their
+// phase-wise decomposition sigma_k + sigma_l = sigma_kl (surface_tension/phase_decomposition.hpp).
+// Empty for two phases (and without surface tension).
+struct SurfaceTensionPhases {
+  std::vector<SurfaceTensionPair> pairs;  // sigma_kl of every pair, as given
+  std::vector<Real> phase_sigma;          // sigma_k per phase
+  bool multiphase() const { return !phase_sigma.empty(); }
 };
 
 struct PhysicsConfig {
@@ -45,6 +63,7 @@ struct PhysicsConfig {
   Real shifting = 0;            // particle-shifting coefficient A (Skillen et al. 2013), 0 = off
   bool thermal_energy = false;  // evolve u by R 2.19 (only when asked for)
   SurfaceTensionConfig surface_tension;
+  SurfaceTensionPhases surface_tension_phases;  // three or more phases only
   std::array<Real, 3> gravity{};  // body force per unit mass (unused components 0); zero = off
   bool has_gravity() const { return gravity[0] != 0 || gravity[1] != 0 || gravity[2] != 0; }
 };

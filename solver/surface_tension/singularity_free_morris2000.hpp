@@ -7,7 +7,8 @@
 // neighbour (with that kappa = 0), with the curvature stage's kernel, so that the jump of
 // kappa at the edge of the reliable band is seen from both sides, as the p* pressure force sees
 // it (summing over reliable neighbours only halves the force; the half-circle test shows it).
-// The reported pressure stays the EOS pressure p.
+// The reported pressure stays the EOS pressure p. The replacement is applied to the pressure it
+// is given (p, or p* after another phase's term with three or more phases), so the terms add up.
 #include "interface/gather.hpp"
 #include "interface/geometry_pairs.hpp"
 #include "interface/interface_geometry.hpp"
@@ -24,7 +25,7 @@ void singularity_free_force_pressure(const SurfaceTensionInputs<Dim>& in, std::s
   const InterfaceFields<Dim>& g = in.geometry;
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto s = static_cast<std::size_t>(a);
-    pressure[s] = singularity_free_pressure(p.pressure[s], in.sigma, g.kappa[s], g.color_smoothed[s]);
+    pressure[s] = singularity_free_pressure(pressure[s], in.sigma, g.kappa[s], g.color_smoothed[s]);
   });
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Surface tension of a two-phase scene (FORMULATION.md §4): the model the scene names,
+// Surface tension of a two-phase scene (FORMULATION.md §4; three or more phases: phase_wise.hpp): the model the scene names,
 // registered in surface_tension.cpp (how to add one: docs/adding_a_surface_tension_model.md), each in its own file (csf_morris2000.hpp,
 // stress_lafaurie1994.hpp, singularity_free_morris2000.hpp). The interface geometry (colour,
 // normals, curvature, FORMULATION.md §3) is computed first; a model then adds its
@@ -27,8 +27,11 @@ struct SurfaceTensionInputs {
   Real sigma;
 };
 
-// A registered model: its scene name and what it computes. force_pressure is null for models
-// that leave the pressure alone.
+// A registered model: its scene name and what it computes. add_acceleration adds to the
+// acceleration; force_pressure (null for models that leave the pressure alone) replaces each
+// owned particle's entry of `pressure`, which holds p on entry, by its p* computed from that
+// entry: with three or more phases both are called once per phase (surface_tension/phase_wise.hpp)
+// and their terms add up.
 template <int Dim>
 struct SurfaceTensionModelEntry {
   const char* name;
