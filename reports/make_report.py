@@ -73,6 +73,9 @@ STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c,
           ["{dir}", "--base-h", "--kernel", "quintic", "--shifting", "2"], inputs=STATIC_SCENE, section="static_interface"),
     Study("capillary_wave", "capillary_wave", "capillary_wave_study", ["{dir}"], ["{dir}", "--quick"],
           inputs=("scenes/capillary_wave/capillary_wave.toml",), section="capillary_wave"),
+    Study("three_phase", "three_phase", "three_phase_study", ["{dir}"], ["{dir}", "--quick"],
+          inputs=("scenes/three_phase/neumann_lens.toml", "scenes/three_phase/neumann_lens_unequal.toml"),
+          section="three_phase"),
     Study("geometry_convergence", "geometry_convergence_full", "geometry_convergence",
           ["--subset", "full", "--threads", "1", "--out", "{dir}"], ["--subset", "fast", "--threads", "1", "--out", "{dir}"],
           quick_record="geometry_convergence_fast", section="geometry"),
@@ -341,6 +344,7 @@ def main():
     run_section("morris_report.py", [out] + section_dirs["morris"])
     run_section("sphere_report.py", [out] + section_dirs["sphere"])
     run_section("capillary_wave_report.py", [out] + section_dirs["capillary_wave"])
+    run_section("three_phase_report.py", [out] + section_dirs["three_phase"])
     accuracy_cost = accuracy_cost_section(out, section_dirs)
     stability = stability_section(out, section_dirs.get("stability", []))
     speed_precision = speed_precision_section(out)
@@ -359,6 +363,7 @@ def main():
     md += ["", (out / "morris.md").read_text(), ""]
     md += [(out / "sphere.md").read_text(), ""]
     md += [(out / "capillary_wave.md").read_text(), ""]
+    md += [(out / "three_phase.md").read_text(), ""]
     md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
            "![energy](static_interface_energy.png)", ""]
     md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]

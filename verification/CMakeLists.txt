@@ -59,6 +59,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_end_to_end.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/surface_tension_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/morris_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/capillary_wave.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/three_phase.cmake)
 add_subdirectory(stability)
 add_subdirectory(fuzz)
 
