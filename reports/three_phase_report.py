@@ -8,8 +8,9 @@ Reads neumann_lens_summary.csv and neumann_lens_series.csv (or gzipped copies) o
 OUT_DIR/three_phase.md (the section "Three phases: the Neumann triangle": per coefficient set, model
 and resolution the angles inside each phase at both triple points against the Neumann triangle's,
 the error against the measurement's resolution 2 dx / R, the lens area and the pressure jump
-against the arcs' Laplace pressures, run times) and OUT_DIR/three_phase.png (kinetic energy of
-every run: whether the lens had settled when it was measured). The angles are the study's
+against the arcs' Laplace pressures, run times) OUT_DIR/three_phase.png (kinetic energy of
+every run: whether the lens had settled when it was measured) and, from neumann_lens_particles.csv
+where the study wrote it, OUT_DIR/three_phase_lens.png (the final particles with the fitted arcs). The angles are the study's
 (measured in C++, verification/three_phase/neumann_lens_case.cpp).
 """
 import math
@@ -61,8 +62,10 @@ def section(runs):
     if not runs:
         return md + ["No results.", ""], []
     md += ["| set | model | n | t_end | status | left 0 / 1 / 2 (deg) | right 0 / 1 / 2 (deg) | Neumann (deg) | "
-           "max error (deg) | bound 2dx/R (deg) | R_02, R_12 | arc area / pi R0^2 | p_lens - p_out | Laplace s02/R02, s12/R12 | wall s |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "max error (deg) | bound 2dx/R (deg) | R_02, R_12 | arc area / pi R0^2 | p_lens - p_out | Laplace s02/R02, s12/R12 | "
+           "KE end / peak | wall s |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    series_of = {(r["label"], float(r["t_end"])): ser for r, ser in runs.values()}
     rows = sorted((r for r, _ in runs.values()),
                   key=lambda r: (r["sigmas"], MODELS.index(r["model"]) if r["model"] in MODELS else 9, int(r["resolution"]),
                                  float(r["t_end"])))
@@ -73,10 +76,13 @@ def section(runs):
         neumann = " / ".join(f"{float(r[f'neumann_{k}_deg']):.1f}" for k in range(3))
         status = r["status"] if r["valid"] == "1" else r["status"] + ", no lens"
         jump = float(r["pressure_lens"]) - float(r["pressure_outside"])
+        ke = [float(x["kinetic_energy"]) for x in series_of[(r["label"], float(r["t_end"]))]]
+        settled = f"{ke[-1] / max(ke):.1e}" if ke and max(ke) > 0 else "-"
         md.append(f"| {r['sigmas']} | {r['model']} | {r['resolution']} | {float(r['t_end']):g} | {status} | "
                   f"{fmt('left')} | {fmt('right')} | {neumann} | {worst:.1f} | {bound:.1f} | "
                   f"{float(r['r_02']):.3f}, {float(r['r_12']):.3f} | {float(r['arc_area']) / float(r['initial_area']):.3f} | "
-                  f"{jump:.3f} | {float(r['laplace_02']):.3f}, {float(r['laplace_12']):.3f} | {float(r['wall_seconds']):.0f} |")
+                  f"{jump:.3f} | {float(r['laplace_02']):.3f}, {float(r['laplace_12']):.3f} | {settled} | "
+                  f"{float(r['wall_seconds']):.0f} |")
         if r["valid"] == "1":
             findings.append((r, worst, bound))
     md += [""]
@@ -98,6 +104,7 @@ def plot(runs, out):
         if series:
             ax.semilogy([float(s["t"]) for s in series], [max(float(s["kinetic_energy"]), 1e-16) for s in series], lw=1,
                         label=f"{row['sigmas']} {row['model']} n{row['resolution']}")
+    ax.set_ylim(bottom=1e-6)  # the start at rest is 0
     ax.set_xlabel("t")
     ax.set_ylabel("kinetic energy")
     ax.grid(alpha=0.3)
@@ -105,6 +112,59 @@ def plot(runs, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+def read_particles(folders):
+    """{label: (x, y, phase) arrays} of the runs' final particles, the later folder winning."""
+    import numpy as np
+    found = {}
+    for folder in map(pathlib.Path, folders):
+        if not table_path(folder / "neumann_lens_particles.csv"):
+            continue
+        rows = {}
+        for row in read_rows(folder / "neumann_lens_particles.csv"):
+            rows.setdefault(row["label"], []).append((float(row["x"]), float(row["y"]), int(float(row["phase"]))))
+        for label, points in rows.items():
+            found[label] = np.array(points)
+    return found
+
+
+def plot_lenses(runs, particles, out):
+    """The final particles near the lens of every run with a particle file, with the fitted arcs and line."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    shown = sorted(((row, particles[row["label"]]) for row, _ in runs.values()
+                    if row["label"] in particles and "cx_02" in row),
+                   key=lambda rp: (rp[0]["sigmas"], rp[0]["model"], int(rp[0]["resolution"])))
+    if not shown:
+        return False
+    cols = 3
+    fig, axes = plt.subplots((len(shown) + cols - 1) // cols, cols, figsize=(4 * cols, 3.2 * ((len(shown) + cols - 1) // cols)),
+                             squeeze=False)
+    colours = np.array(["tab:blue", "tab:orange", "tab:green"])
+    for ax, (row, pts) in zip(axes.flat, shown):
+        ax.scatter(pts[:, 0], pts[:, 1], s=2 if int(row["resolution"]) <= 50 else 0.5, c=colours[pts[:, 2].astype(int)],
+                   linewidths=0)
+        if row["valid"] == "1":
+            phi = np.linspace(0, 2 * math.pi, 400)
+            for arc in ("02", "12"):
+                r, cx, cy = float(row[f"r_{arc}"]), float(row[f"cx_{arc}"]), float(row[f"cy_{arc}"])
+                ax.plot(cx + r * np.cos(phi), cy + r * np.sin(phi), "k-", lw=0.6)
+            x = np.linspace(0, 1, 2)
+            ax.plot(x, float(row["line_y0"]) + float(row["line_slope"]) * x, "k--", lw=0.6)
+        ax.set_xlim(0.15, 0.85)
+        ax.set_ylim(0.25, 0.75)
+        ax.set_aspect("equal")
+        ax.set_title(f"{row['sigmas']} {row['model']} n{row['resolution']}", fontsize=8)
+        ax.tick_params(labelsize=6)
+    for ax in list(axes.flat)[len(shown):]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return True
 
 
 def main():
@@ -115,8 +175,12 @@ def main():
     runs = read_runs(sys.argv[2:])
     md, _ = section(runs)
     md += ["![three-phase kinetic energy](three_phase.png)", ""]
-    (out / "three_phase.md").write_text("\n".join(md))
     plot(runs, out / "three_phase.png")
+    if plot_lenses(runs, read_particles(sys.argv[2:]), out / "three_phase_lens.png"):
+        md += ["Final particles near the lens (phase 0 blue, 1 orange, 2 green), the fitted circles (solid; the "
+               "arcs between the triple points are the lens) and the fitted 0/1 line (dashed):", "",
+               "![three-phase lens shapes](three_phase_lens.png)", ""]
+    (out / "three_phase.md").write_text("\n".join(md))
     print(f"wrote {out / 'three_phase.md'} and {out / 'three_phase.png'}")
 
 

@@ -30,6 +30,10 @@ sphst_reliability(rod_pec_continuity restart ${ROD_SCENE} --set time.t_end=0.03 
 # extrapolated pressure and mass), so the restart of the hydrostatic column is bitwise too.
 sphst_reliability(hydrostatic_column restart ${CMAKE_SOURCE_DIR}/scenes/walls/hydrostatic_column.toml
                   --set time.t_end=0.06 --set output.every=20)
+# Three phases: the per-phase geometries are saved with the rates (rates.phase_interface.K.*), and
+# the singularity-free p* sums over the phases.
+sphst_reliability(neumann_lens_singularity_free restart ${CMAKE_SOURCE_DIR}/scenes/three_phase/neumann_lens.toml
+                  --set time.t_end=0.02 --set output.every=20 --set physics.surface_tension.model=\"singularity_free\")
 
 sphst_reliability(rod_sigint interrupt ${ROD_SCENE} --signal INT --set time.t_end=0.2 --set output.every=100)
 sphst_reliability(sphere_3d_sigterm interrupt ${SPHERE_SCENE} --signal TERM --after-rows 10 --set time.t_end=0.12

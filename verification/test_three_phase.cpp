@@ -1,16 +1,19 @@
 // The Neumann-triangle gate (FORMULATION.md §6.7; Hu & Adams 2006): the lens of
 // scenes/three_phase/neumann_lens.toml (equal coefficients, every angle 120 deg) with CSF at 50
 // particles across, run to t = 0.5 (8.6 capillary times sqrt(rho R^3 / sigma) of the initial disc;
-// with mu = 0.1 the shape modes decay within about R^2 / (8 nu) = 0.03), then measured.
+// the spreading lens's kinetic energy peaks at t = 0.05 and is below 2 % of the peak at t = 0.5,
+// reports/results/three_phase), then measured.
 //
 // The bound on each angle, derived from the measurement's resolution: the interface points are
 // midpoints of particle pairs across an interface, so they locate it to within one particle
 // spacing dx, and the triple point (where the fitted arcs meet) is located along each arc to
 // within dx; a shift dx along an arc of radius R turns its tangent by dx / R. An angle is the
 // difference of two tangents, so |theta - theta_Neumann| <= 2 dx / R_min, R_min the smaller fitted
-// radius (here dx = 0.02, R ~ 0.17: about 13 deg). The measured area between the arcs, for the
-// same reason, is within dx/2 times the lens perimeter of the initial disc's area (the lens's
-// volume is conserved by the flow; the arcs' area is the measurement): |A - pi R0^2| <= P dx / 2.
+// radius (here dx = 0.02 and, for the 120-deg lens with the initial disc's area, two segments of
+// half-angle 60 deg, A = 2 R^2 (pi/3 - sin 60 cos 60) = 1.228 R^2 = pi 0.15^2, so R = 0.24: about
+// 10 deg). The measured area between the arcs, for the same reason, is within dx/2 times the lens
+// perimeter P of the initial disc's area (the flow conserves the lens's volume; the arcs' area is
+// the measurement): |A - pi R0^2| <= P dx / 2.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -225,6 +225,10 @@ LensResult run_lens(const LensConfig& config) {
   const Particles<2>& p = sim.particles();
   const double box_x = scene.domain_max[0] - scene.domain_min[0];
   result.shape = measure_lens(p, scene.dx, box_x, result.support);
+  for (Index a = 0; a < p.owned; ++a) {
+    const auto s = static_cast<std::size_t>(a);
+    result.final_particles.push_back({p.position[s][0], p.position[s][1], static_cast<double>(p.phase[s])});
+  }
   if (result.shape.valid) {
     // Mean EOS pressure in the lens core (deeper than one support inside both arcs) and in
     // phases 0 and 1 farther than one support outside either arc.

@@ -70,6 +70,7 @@ struct LensResult {
   double lens_volume_t0 = 0, lens_volume = 0;  // sum of V = m / rho over phase 2, at t = 0 and the end
   double pressure_lens = 0, pressure_outside = 0;  // mean EOS p in the lens core and in phases 0, 1 away from it
   LensShape shape;
+  std::vector<std::array<double, 3>> final_particles;  // x, y, phase of every owned particle at the end
   std::vector<LensSample> samples;
   bool blown_up = false;
   std::string blow_up_reason;

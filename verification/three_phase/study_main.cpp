@@ -6,7 +6,8 @@
 // only that one; --t-end: instead of the scene's. Writes OUT_DIR/neumann_lens_summary.csv (one row
 // per run: the fitted arcs and line, the angles inside each phase at both triple points against
 // the Neumann triangle's, the lens area and volume, the pressure jump against the arcs' Laplace
-// pressures), OUT_DIR/neumann_lens_series.csv (KE, max speed, surface energy) and
+// pressures), OUT_DIR/neumann_lens_series.csv (KE, max speed, surface energy),
+// OUT_DIR/neumann_lens_particles.csv (x, y, phase of every particle at the end) and
 // OUT_DIR/provenance.json (reports/SCHEMA.md). reports/three_phase_report.py makes the section.
 #include <cmath>
 #include <cstdio>
@@ -61,16 +62,19 @@ int main(int argc, char** argv) {
   cases::StudyRecord record(out, quick ? "three_phase_quick" : "three_phase", argc, argv,
                             {{"neumann_lens_summary.csv", {"sigmas", "model", "resolution", "t_end"},
                               "one run: coefficient set, model, particles across the box, end time"},
-                             {"neumann_lens_series.csv", {"label", "t"}, "one sample of one run"}});
-  std::ofstream summary(out / "neumann_lens_summary.csv"), series(out / "neumann_lens_series.csv");
+                             {"neumann_lens_series.csv", {"label", "t"}, "one sample of one run"},
+                             {"neumann_lens_particles.csv", {"label", "index"}, "one particle of one run at its end"}});
+  std::ofstream summary(out / "neumann_lens_summary.csv"), series(out / "neumann_lens_series.csv"),
+      particles(out / "neumann_lens_particles.csv");
   summary << "label,sigmas,model,resolution,t_end,dx,h,support,sigma_01,sigma_02,sigma_12,sigma_0,sigma_1,sigma_2,"
              "status,t_final,steps,particles,wall_seconds,neumann_0_deg,neumann_1_deg,neumann_2_deg,valid,"
              "left_0_deg,left_1_deg,left_2_deg,right_0_deg,right_1_deg,right_2_deg,"
              "r_02,rms_02,points_02,r_12,rms_12,points_12,line_y0,line_slope,line_rms,points_01,line_offset,"
              "triple_left_x,triple_left_y,triple_right_x,triple_right_y,"
              "initial_area,arc_area,lens_volume_t0,lens_volume,pressure_lens,pressure_outside,laplace_02,laplace_12,"
-             "final_kinetic_energy,final_max_speed\n";
+             "final_kinetic_energy,final_max_speed,cx_02,cy_02,cx_12,cy_12\n";
   series << "label,t,kinetic_energy,max_speed,surface_energy\n";
+  particles << "label,index,x,y,phase\n";
   constexpr double deg = 180 / std::numbers::pi;
   for (SigmaSet set : sets)
     for (SurfaceTensionModel model : models)
@@ -105,12 +109,17 @@ int main(int argc, char** argv) {
                 << s.triple_points[0][1] << ',' << s.triple_points[1][0] << ',' << s.triple_points[1][1] << ','
                 << r.initial_area << ',' << s.area << ',' << r.lens_volume_t0 << ',' << r.lens_volume << ','
                 << r.pressure_lens << ',' << r.pressure_outside << ',' << r.sigma_pairs[1] / s.arc_02.radius << ','
-                << r.sigma_pairs[2] / s.arc_12.radius << ',' << last.kinetic_energy << ',' << last.max_speed << '\n';
+                << r.sigma_pairs[2] / s.arc_12.radius << ',' << last.kinetic_energy << ',' << last.max_speed << ','
+                << s.arc_02.cx << ',' << s.arc_02.cy << ',' << s.arc_12.cx << ',' << s.arc_12.cy << '\n';
         for (const LensSample& x : r.samples)
           series << c.label() << ',' << x.t << ',' << x.kinetic_energy << ',' << x.max_speed << ',' << x.surface_energy
                  << '\n';
+        for (std::size_t i = 0; i < r.final_particles.size(); ++i)
+          particles << c.label() << ',' << i << ',' << r.final_particles[i][0] << ',' << r.final_particles[i][1] << ','
+                    << r.final_particles[i][2] << '\n';
         summary.flush();
         series.flush();
+        particles.flush();
       }
   record.complete();
   return 0;
