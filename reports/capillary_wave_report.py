@@ -20,24 +20,15 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 from analytic import prosperetti_amplitude  # noqa: E402
-from study_io import read_rows, table_path  # noqa: E402
+from study_io import read_runs_of  # noqa: E402
 
 MODELS = ("csf", "singularity_free", "stress")
 
 
 def read_runs(folders):
     """{(label, t_end): (summary row, [series rows])}, the later folder winning."""
-    runs = {}
-    for folder in map(pathlib.Path, folders):
-        if not table_path(folder / "capillary_wave_summary.csv"):
-            continue
-        series = {}
-        if table_path(folder / "capillary_wave_series.csv"):
-            for row in read_rows(folder / "capillary_wave_series.csv"):
-                series.setdefault(row["label"], []).append(row)
-        for row in read_rows(folder / "capillary_wave_summary.csv"):
-            runs[(row["label"], float(row["t_end"]))] = (row, series.get(row["label"], []))
-    return runs
+    return read_runs_of(folders, "capillary_wave_summary.csv", ["capillary_wave_series.csv"],
+                        key=lambda row: (row["label"], float(row["t_end"])))
 
 
 def observed_orders(errors):

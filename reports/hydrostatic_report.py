@@ -18,25 +18,13 @@ import numpy as np
 
 from figures import finish, plt
 from morris_tables import table
-from study_io import read_rows, table_path
+from study_io import read_runs_of
 
 
 def read_runs(folders):
     """{(dx, t_end): (summary row, series rows, profile rows)}, the later folder winning."""
-    runs = {}
-    for folder in map(pathlib.Path, folders):
-        if not table_path(folder / "hydrostatic_summary.csv"):
-            continue
-        grouped = {}
-        for name in ("series", "profile"):
-            grouped[name] = {}
-            if table_path(folder / f"hydrostatic_{name}.csv"):
-                for row in read_rows(folder / f"hydrostatic_{name}.csv"):
-                    grouped[name].setdefault(row["label"], []).append(row)
-        for row in read_rows(folder / "hydrostatic_summary.csv"):
-            runs[(float(row["dx"]), float(row["t_end"]))] = (row, grouped["series"].get(row["label"], []),
-                                                             grouped["profile"].get(row["label"], []))
-    return runs
+    return read_runs_of(folders, "hydrostatic_summary.csv", ["hydrostatic_series.csv", "hydrostatic_profile.csv"],
+                        key=lambda row: (float(row["dx"]), float(row["t_end"])))
 
 
 def fmt(value, spec=".3g"):

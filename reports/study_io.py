@@ -33,6 +33,26 @@ def read_rows(path):
         return list(csv.DictReader(f))
 
 
+def read_runs_of(folders, summary, side_tables=(), key=lambda row: row["label"]):
+    """{key(row): (summary row, rows of the first side table with its label, ...)} over the folders'
+    `summary` tables (folders without one are skipped; a missing side table gives no rows), a later
+    folder's run replacing an earlier one's under the same key."""
+    runs = {}
+    for folder in map(pathlib.Path, folders):
+        if not table_path(folder / summary):
+            continue
+        sides = []
+        for name in side_tables:
+            by_label = {}
+            if table_path(folder / name):
+                for row in read_rows(folder / name):
+                    by_label.setdefault(row["label"], []).append(row)
+            sides.append(by_label)
+        for row in read_rows(folder / summary):
+            runs[key(row)] = (row, *(side.get(row["label"], []) for side in sides))
+    return runs
+
+
 def read_record(directory):
     """The study record provenance.json of a folder, or None when there is none or it is unreadable."""
     try:

@@ -17,24 +17,15 @@ import math
 import pathlib
 import sys
 
-from study_io import read_rows, table_path
+from study_io import read_rows, read_runs_of, table_path
 
 MODELS = ("csf", "singularity_free", "stress")
 
 
 def read_runs(folders):
     """{(label, t_end): (summary row, [series rows])}, the later folder winning."""
-    runs = {}
-    for folder in map(pathlib.Path, folders):
-        if not table_path(folder / "neumann_lens_summary.csv"):
-            continue
-        series = {}
-        if table_path(folder / "neumann_lens_series.csv"):
-            for row in read_rows(folder / "neumann_lens_series.csv"):
-                series.setdefault(row["label"], []).append(row)
-        for row in read_rows(folder / "neumann_lens_summary.csv"):
-            runs[(row["label"], float(row["t_end"]))] = (row, series.get(row["label"], []))
-    return runs
+    return read_runs_of(folders, "neumann_lens_summary.csv", ["neumann_lens_series.csv"],
+                        key=lambda row: (row["label"], float(row["t_end"])))
 
 
 def angle_errors(row):
