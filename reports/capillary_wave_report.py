@@ -20,7 +20,8 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 from analytic import prosperetti_amplitude  # noqa: E402
-from study_io import read_runs_of  # noqa: E402
+from figures import finish, plt  # noqa: E402
+from study_io import read_runs_of, section_arguments  # noqa: E402
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -140,9 +141,6 @@ def section(runs):
 
 
 def plot(runs, out):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     keyed, _ = by_model(runs)
     table = {}  # per model all its runs, {(resolution, t_end): row}
     for (model, t_end), rows in keyed.items():
@@ -169,17 +167,12 @@ def plot(runs, out):
         ax.legend(fontsize=7, loc="upper right")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, out, dpi=110)
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs = read_runs(sys.argv[2:])
+    out, folders = section_arguments(__doc__)
+    runs = read_runs(folders)
     md, _ = section(runs)
     (out / "capillary_wave.md").write_text("\n".join(md))
     plot(runs, out / "capillary_wave.png")

@@ -13,8 +13,6 @@ rods), and Morris' mass formulation at 1:1000 (the control). Writes OUT_DIR/dens
 section "Density ratio 1000"), density_ratio_static.png and density_ratio_oscillation.png.
 """
 import math
-import pathlib
-import sys
 from collections import defaultdict
 
 import numpy as np
@@ -23,6 +21,7 @@ from figures import finish, plt
 from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
 from morris_tables import table
+from study_io import section_arguments
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
 
@@ -161,11 +160,8 @@ def plot_oscillation(runs, path):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs, notes = read_runs(sys.argv[2:], DENSITY_RATIO_CASES)
+    out, folders = section_arguments(__doc__)
+    runs, notes = read_runs(folders, DENSITY_RATIO_CASES)
     static, oscillating = runs_of(runs, STATIC), runs_of(runs, OSCILLATING)
     md = ["## Density ratio 1000: the volume formulation", "",
           "`morris_study density_ratio_static_drop` and `density_ratio_oscillating_drop` (scenes/density_ratio, "

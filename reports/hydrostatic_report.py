@@ -11,14 +11,12 @@ walls": the spurious speed and the pressure profile against the exact isothermal
 resolution, with observed orders) and OUT_DIR/hydrostatic.png.
 """
 import math
-import pathlib
-import sys
 
 import numpy as np
 
 from figures import finish, plt
 from morris_tables import table
-from study_io import read_runs_of
+from study_io import read_runs_of, section_arguments
 
 
 def read_runs(folders):
@@ -61,11 +59,8 @@ def plot(runs, path):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs = read_runs(sys.argv[2:])
+    out, folders = section_arguments(__doc__)
+    runs = read_runs(folders)
     md = ["## Hydrostatic column between walls", ""]
     if not runs:
         (out / "hydrostatic.md").write_text("\n".join(md + ["No hydrostatic-column runs found.", ""]))

@@ -19,8 +19,6 @@ reference/viscous_rod.py:viscous_rod_mode when that module exists. The parts: mo
 (reading), morris_numbers.py (errors, orders, fits), morris_tables.py (tables, findings),
 morris_figures.py (figures).
 """
-import pathlib
-import sys
 
 from morris_figures import plot_oscillation, plot_parasitic, plot_rod_jump, plot_square
 from morris_numbers import damped_fit
@@ -28,14 +26,12 @@ from morris_runs import CASES, read_runs, runs_of
 from morris_tables import (closing_rows, compactness_sentence, fit_sentences, oscillation_section, period_sentences,
                            rod_findings, rod_section, speed_outlier_sentences, square_findings, square_section,
                            status_sentence, write_closing_table)
+from study_io import section_arguments
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs, notes = read_runs(sys.argv[2:])
+    out, folders = section_arguments(__doc__)
+    runs, notes = read_runs(folders)
     rod, square, oscillating = (runs_of(runs, c) for c in CASES)
     fits = {r.row["label"]: damped_fit(r) for r in oscillating}
     schemes = ", ".join(sorted({f"{r.row['kernel']} kernel, hdx {r.row['hdx']}" for r in runs.values()}))

@@ -11,14 +11,13 @@ OUT_DIR: sphere.md (the section "3D drops"), sphere_rod_pressure_jump.png, spher
 sphere_oscillation.png. The tables and figures are the Morris report's, with 3D analytic values.
 """
 import math
-import pathlib
-import sys
 
 from morris_figures import plot_oscillation, plot_parasitic, plot_rod_jump
 from morris_numbers import damped_fit, fmt, inviscid_period, jump_error, percent, period_error
 from morris_runs import SPHERE_CASES, by_model, read_runs, runs_of
 from morris_tables import (fit_sentences, oscillation_section, period_sentences, rod_findings, rod_section,
                            status_sentence)
+from study_io import section_arguments
 
 DEFORMATION_3D = "D = <x²> - (<y²> + <z²>)/2 (mode 2 about x, in the drop's centroid frame)"
 
@@ -42,11 +41,8 @@ def observed_orders(runs, error, what):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs, notes = read_runs(sys.argv[2:], SPHERE_CASES)
+    out, folders = section_arguments(__doc__)
+    runs, notes = read_runs(folders, SPHERE_CASES)
     static, oscillating = (runs_of(runs, c) for c in SPHERE_CASES)
     schemes = ", ".join(sorted({f"{r.row['kernel']} kernel, hdx {r.row['hdx']}" for r in runs.values()}))
     md = ["## 3D drops: static and oscillating sphere", "",

@@ -12,7 +12,6 @@ kinetic, compressional and surface energy and their sum, relative to the start).
 """
 import csv
 import pathlib
-import sys
 from collections import defaultdict
 
 import matplotlib
@@ -20,7 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from study_io import open_table, read_rows  # noqa: E402
+from study_io import open_table, read_rows, section_arguments# noqa: E402
 
 MODELS = ("csf", "stress", "singularity_free")
 
@@ -102,11 +101,8 @@ def compare(groups, better, worse, what):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    groups, series, budget = read(sys.argv[2:])
+    out, folders = section_arguments(__doc__)
+    groups, series, budget = read(folders)
     md = ["# Static flat interface, KE study (FORMULATION.md §6.1)", "",
           "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A), "
           "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "

@@ -6,6 +6,7 @@ import csv
 import gzip
 import json
 import pathlib
+import sys
 
 
 def table_path(path):
@@ -31,6 +32,16 @@ def read_rows(path):
     """The rows of a table as dicts."""
     with open_table(path) as f:
         return list(csv.DictReader(f))
+
+
+def section_arguments(usage):
+    """A section script's command line `OUT_DIR STUDY_DIR [STUDY_DIR ...]`: (OUT_DIR, created if
+    missing, [STUDY_DIR, ...]); exits with `usage` (the script's docstring) when it is short."""
+    if len(sys.argv) < 3:
+        sys.exit(usage)
+    out = pathlib.Path(sys.argv[1])
+    out.mkdir(parents=True, exist_ok=True)
+    return out, sys.argv[2:]
 
 
 def read_runs_of(folders, summary, side_tables=(), key=lambda row: row["label"]):

@@ -15,9 +15,9 @@ where the study wrote it, OUT_DIR/three_phase_lens.png (the final particles with
 """
 import math
 import pathlib
-import sys
 
-from study_io import read_rows, read_runs_of, table_path
+from figures import finish, plt
+from study_io import read_rows, read_runs_of, section_arguments, table_path
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -85,9 +85,6 @@ def section(runs):
 
 
 def plot(runs, out):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     if not runs:
         return
     fig, ax = plt.subplots(figsize=(8, 4))
@@ -100,9 +97,7 @@ def plot(runs, out):
     ax.set_ylabel("kinetic energy")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=6, ncol=2)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, out, dpi=110)
 
 
 def read_particles(folders):
@@ -122,9 +117,6 @@ def read_particles(folders):
 
 def plot_lenses(runs, particles, out):
     """The final particles near the lens of every run with a particle file, with the fitted arcs and line."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
     shown = sorted(((row, particles[row["label"]]) for row, _ in runs.values()
                     if row["label"] in particles and "cx_02" in row),
@@ -152,22 +144,17 @@ def plot_lenses(runs, particles, out):
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(shown):]:
         ax.axis("off")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, out, dpi=110)
     return True
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
-    out = pathlib.Path(sys.argv[1])
-    out.mkdir(parents=True, exist_ok=True)
-    runs = read_runs(sys.argv[2:])
+    out, folders = section_arguments(__doc__)
+    runs = read_runs(folders)
     md, _ = section(runs)
     md += ["![three-phase kinetic energy](three_phase.png)", ""]
     plot(runs, out / "three_phase.png")
-    if plot_lenses(runs, read_particles(sys.argv[2:]), out / "three_phase_lens.png"):
+    if plot_lenses(runs, read_particles(folders), out / "three_phase_lens.png"):
         md += ["Final particles near the lens (phase 0 blue, 1 orange, 2 green), the fitted circles (solid; the "
                "arcs between the triple points are the lens) and the fitted 0/1 line (dashed):", "",
                "![three-phase lens shapes](three_phase_lens.png)", ""]
