@@ -38,13 +38,16 @@ void run_steps(benchmark::State& state, const SceneConfig& scene, double dt, int
     state.counters["us_" + stage] = (seconds - before.at(stage)) * 1e6 / static_cast<double>(state.iterations());
 }
 
-// range(0): kernel, range(1): threads.
+// range(0): kernel, range(1): threads, range(2): 0 = skin 0 (the neighbour list rebuilt every
+// step), 1 = the default skin (the Verlet list reused).
 void BM_TargetStep(benchmark::State& state) {
   const char* kernel = kernels[state.range(0)];
-  state.SetLabel(std::string(kernel) + " hdx 1.5 csf");
-  run_steps(state, target_scene<2>(kernel, "csf", peer_dx), peer_dt, static_cast<int>(state.range(1)));
+  SceneConfig scene = target_scene<2>(kernel, "csf", peer_dx);
+  if (state.range(2) == 0) scene.skin = 0;
+  state.SetLabel(std::string(kernel) + " hdx 1.5 csf skin " + std::to_string(scene.skin));
+  run_steps(state, scene, peer_dt, static_cast<int>(state.range(1)));
 }
-BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // range(0): particles wanted (2 nx^2 of them), range(1): threads; cubic.
 void BM_Scaling(benchmark::State& state) {

@@ -227,13 +227,21 @@ TEST(MorrisCases, DensityRatio1000StaticDropPressureJumpIsSigmaOverR) {
 // resolution change. It fails when the light fluid acts with an effective density above 0.21
 // (sqrt((1 + 0.21) / 2) = 0.778), as a smeared mass-summation density would make it, and when the
 // period does not shorten at all (ratio 1).
+// The period is the first one, from the first two crossings of D = 0 (the circle): at 1:1000 the
+// light fluid's noise amplifies round-off, so two runs whose sums differ only in summation order
+// (Verlet-list skin 0 and 0.1) agree in D to 1e-8 until t = 0.1 and visibly part after t = 0.3
+// (D at t = 0.45: -0.7e-3 against -0.1e-3), and a period averaged over t <= 0.6 moved from 0.33
+// to 0.25 between them; the first period is 0.2871 and 0.2845 (ratio 0.662 and 0.656: a spread of
+// 1 %, well inside the bound), the ratio-1 drop's 0.4336 in both.
 TEST(MorrisCases, DensityRatio1000OscillatingDropPeriodScalesWithTheDensities) {
   double period[2] = {0, 0};
   int i = 0;
   for (std::optional<double> ratio : {std::optional<double>(), std::optional<double>(1.0)}) {
     const DropCaseResult r = run_density_ratio_case(DropCase::density_ratio_oscillating_drop, 0.6, ratio, false);
     ASSERT_FALSE(r.blown_up) << r.config.label() << ": " << r.blow_up_reason;
-    const auto T = sample_period(r, &DropSample::deformation);
+    std::vector<double> t, D;
+    for (const DropSample& sample : r.samples) t.push_back(sample.t), D.push_back(sample.deformation);
+    const auto T = first_period_about(t, D, 0);
     ASSERT_TRUE(T) << r.config.label() << ": no oscillation of the deformation moment";
     period[i++] = *T;
     std::printf("%s: period %.4f (inviscid %.4f, %+.1f %%), %ld steps\n", r.config.label().c_str(), *T,

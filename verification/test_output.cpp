@@ -65,6 +65,7 @@ RunCursor example_cursor() {
   c.initial_kinetic_energy = Real(1) / 3;
   c.wall_seconds = 1.5;
   c.stage_seconds = {{"density", 0.25}};
+  c.neighbour_list_builds = 17;
   c.scene_hash = "0123456789abcdef";
   c.diagnostics_bytes = 4242;
   c.particle_files = {{0, "particles_000000.vtp"}, {Real(1) / 9, "particles_000100.vtp"}};
@@ -99,6 +100,7 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   EXPECT_EQ(c.t, expected.t);  // exact: the header's numbers round-trip
   EXPECT_EQ(c.initial_kinetic_energy, expected.initial_kinetic_energy);
   EXPECT_EQ(c.stage_seconds, expected.stage_seconds);
+  EXPECT_EQ(c.neighbour_list_builds, expected.neighbour_list_builds);
   EXPECT_EQ(c.scene_hash, expected.scene_hash);
   EXPECT_EQ(c.diagnostics_bytes, expected.diagnostics_bytes);
   ASSERT_EQ(c.particle_files.size(), 2u);

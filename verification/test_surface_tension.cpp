@@ -329,17 +329,13 @@ TEST(SurfaceTension, CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce) {
     const SceneConfig s = evolving_band_scene(model);
     Simulation<2> sim(s, make_particles<2>(s));
     const Kernel<QuinticSpline, 2> kernel(s.h());
-    CellGrid<2> grid(make_domain<2>(s), sim.model().support());
     const Real dt = 2e-4;
     const Vec<2> P0 = test::total_momentum(sim.particles());
     // Net surface-tension force at the current state, with the checks' scales.
     auto surface_force = [&](Real& random_sign_bound, Real& pressure_round_off) {
       const auto& p = sim.particles();
-      const auto order = grid.build(p.position);  // the simulation's own cell order
-      EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));
-      NeighbourList<2> neighbours;
-      neighbours.build(grid, p.position, p.owned);
-      std::vector<Vec<2>> acc(order.size(), Vec<2>::Zero());
+      const NeighbourList<2>& neighbours = sim.neighbours();  // the simulation's own pairs at this state
+      std::vector<Vec<2>> acc(p.position.size(), Vec<2>::Zero());
       surface_tension_model<2>(model).add_acceleration({p, neighbours, sim.rates().interface, s, 1.0}, acc);
       Vec<2> F = Vec<2>::Zero();
       Real squares = 0, magnitude = 0;
@@ -348,11 +344,11 @@ TEST(SurfaceTension, CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce) {
       for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
         F += p.mass[a] * acc[a];
         squares += (p.mass[a] * acc[a]).squaredNorm();
-        grid.for_each_neighbour(static_cast<Index>(a), p.position, [&](Index b, const Vec<2>& r_ab, Real r2) {
+        neighbours.for_each_pair(static_cast<Index>(a), [&](Index b, const Vec<2>& r_ab, Real r) {
           const auto sb = static_cast<std::size_t>(b);
-          if (r2 > 0)
+          if (r > 0)
             magnitude += p.mass[a] * p.mass[sb] / (p.density[a] * p.density[sb]) *
-                         (std::abs(pressure[a]) + std::abs(pressure[sb])) * kernel.grad(r_ab, std::sqrt(r2)).norm();
+                         (std::abs(pressure[a]) + std::abs(pressure[sb])) * kernel.grad(r_ab, r).norm();
         });
       }
       random_sign_bound = 4 * std::sqrt(squares);

@@ -110,8 +110,10 @@ TEST(Walls, WallStateExtrapolatesALinearPressureExactly) {
     p.velocity[s] = v;
     p.color[s] = 0;
   }
+  NeighbourList<2> wall_neighbours;
+  wall_neighbours.build_for_points(grid, p.position, p.owned, p.walls);
   with_kernel<2>(scene.kernel, scene.h(), [&](const auto& kernel) {
-    update_wall_particles(kernel, grid, p, model.eos(), Vec<2>(0, -g), 0.02 * 0.02);
+    update_wall_particles(kernel, wall_neighbours, p, model.eos(), Vec<2>(0, -g), 0.02 * 0.02);
   });
   int reached = 0;
   for (Index w = p.owned; w < p.owned + p.walls; ++w) {

@@ -58,6 +58,7 @@ void write_checkpoint(const std::filesystem::path& file, const RunCursor& cursor
                                    {"max_acceleration", rates.max_acceleration},
                                    {"wall_seconds", cursor.wall_seconds},
                                    {"stage_seconds", cursor.stage_seconds},
+                                   {"neighbour_list_builds", cursor.neighbour_list_builds},
                                    {"scene_hash", cursor.scene_hash},
                                    {"diagnostics_bytes", cursor.diagnostics_bytes}};
   header["particle_files"] = nlohmann::ordered_json::array();
@@ -113,6 +114,7 @@ CheckpointFile::CheckpointFile(std::filesystem::path file, int dim) : file_(std:
     cursor_.initial_kinetic_energy = header.at("initial_kinetic_energy").get<Real>();
     cursor_.wall_seconds = header.at("wall_seconds").get<double>();
     cursor_.stage_seconds = header.at("stage_seconds").get<std::map<std::string, double>>();
+    cursor_.neighbour_list_builds = header.at("neighbour_list_builds").get<Index>();
     cursor_.scene_hash = header.at("scene_hash").get<std::string>();
     cursor_.diagnostics_bytes = header.at("diagnostics_bytes").get<std::uintmax_t>();
     for (const auto& entry : header.at("particle_files"))

@@ -34,6 +34,7 @@ struct RunCursor {
   Real initial_kinetic_energy = 0;  // the blow-up check compares against it
   double wall_seconds = 0;          // of the run so far, over all its restarts
   std::map<std::string, double> stage_seconds;
+  Index neighbour_list_builds = 0;           // of the run so far, over all its restarts
   std::string scene_hash;                    // of the scene as run: a restart must match it
   std::uintmax_t diagnostics_bytes = 0;      // length of diagnostics.csv up to this step
   std::vector<PvdSeries::Entry> particle_files;  // particles.pvd up to this step

@@ -22,6 +22,7 @@ void write_run_summary(const std::filesystem::path& dir, const RunSummary& s) {
   j["t_end"] = s.t_end;
   j["wall_seconds"] = s.wall_seconds;
   j["particle_steps_per_second"] = s.particle_steps_per_second;
+  j["neighbour_list_builds"] = s.neighbour_list_builds;
   j["stage_seconds"] = s.stage_seconds;
   j["provenance"] = {{"sphst_version", build_info::version},
                      {"git_commit", build_info::git_commit},

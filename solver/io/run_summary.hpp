@@ -25,6 +25,7 @@ struct RunSummary {
   Real t_end = 0;  // simulated time reached
   double wall_seconds = 0;
   double particle_steps_per_second = 0;
+  Index neighbour_list_builds = 0;  // in this invocation (the Verlet lists are refreshed between builds)
   std::optional<BlowUp> blow_up;  // status "blown_up" when set
   std::string interrupted_by;     // status "interrupted": the signal that stopped the run
   std::string error;              // status "failed": the write that failed

@@ -43,7 +43,7 @@ void add_vector(vtkPolyData* poly, const char* name, const std::vector<Vec<Dim>>
 
 template <int Dim>
 std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Index step, Real time,
-                                          const Particles<Dim>& p) {
+                                          const Particles<Dim>& p, const Domain<Dim>& domain) {
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06lld.vtp", static_cast<long long>(step));
   const std::filesystem::path path = dir / name;
@@ -53,7 +53,7 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
   points->SetNumberOfPoints(p.owned);
   vtkNew<vtkCellArray> vertices;
   for (Index i = 0; i < p.owned; ++i) {
-    const auto& x = p.position[static_cast<std::size_t>(i)];
+    const Vec<Dim> x = domain.wrap(p.position[static_cast<std::size_t>(i)]);
     Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
     x3.head<Dim>() = x.template cast<double>();
     points->SetPoint(i, x3.data());
@@ -107,7 +107,9 @@ void PvdSeries::write() const {
   write_file_atomically(dir_ / "particles.pvd", xml.str());
 }
 
-template std::filesystem::path write_particles_vtp<2>(const std::filesystem::path&, Index, Real, const Particles<2>&);
-template std::filesystem::path write_particles_vtp<3>(const std::filesystem::path&, Index, Real, const Particles<3>&);
+template std::filesystem::path write_particles_vtp<2>(const std::filesystem::path&, Index, Real, const Particles<2>&,
+                                                     const Domain<2>&);
+template std::filesystem::path write_particles_vtp<3>(const std::filesystem::path&, Index, Real, const Particles<3>&,
+                                                     const Domain<3>&);
 
 }  // namespace sphst

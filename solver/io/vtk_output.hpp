@@ -5,14 +5,17 @@
 #include <filesystem>
 #include <vector>
 
+#include "neighbours/domain.hpp"
 #include "particles/particles.hpp"
 
 namespace sphst {
 
-// Writes particles_NNNNNN.vtp (NNNNNN = step) into dir and returns its file name.
+// Writes particles_NNNNNN.vtp (NNNNNN = step) into dir and returns its file name. Positions are
+// written wrapped into the domain's periodic box (between neighbour-list rebuilds a particle
+// may stand up to half the skin beyond it, run/simulation.hpp).
 template <int Dim>
 std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Index step, Real time,
-                                          const Particles<Dim>& particles);
+                                          const Particles<Dim>& particles, const Domain<Dim>& domain);
 
 class PvdSeries {
  public:

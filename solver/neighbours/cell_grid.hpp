@@ -53,7 +53,15 @@ class CellGrid {
   // with s = 0 or +-L: bitwise the same as Domain::minimum_image, without a division per pair.
   template <class Fn>
   void for_each_neighbour(Index a, std::span<const Vec<Dim>> positions, Fn&& fn) const {
-    neighbours_in(positions[static_cast<std::size_t>(a)], positions, [&](auto&& cell) { for_each_stencil_cell(a, cell); }, fn);
+    const Vec<Dim> x = positions[static_cast<std::size_t>(a)];
+    const Real s2 = support_ * support_;
+    for_each_stencil_cell(a, [&](Index begin, Index end, const Vec<Dim>& s) {
+      for (Index b = begin; b < end; ++b) {
+        const Vec<Dim> r_ab = (x - positions[static_cast<std::size_t>(b)]) + s;
+        const Real r2 = r_ab.squaredNorm();
+        if (r2 < s2) fn(b, r_ab, r2);
+      }
+    });
   }
 
   // Calls fn(begin, end, s) for each cell of a's 3^Dim stencil, in the order for_each_neighbour
@@ -79,32 +87,12 @@ class CellGrid {
     for_each_stencil_cell_of(c, fn);
   }
 
-  // Calls fn(b, r_ab, r2) for every particle b of the grid with |r_ab|^2 < support^2 about the
-  // point x (as for_each_neighbour, with for_each_stencil_cell_at's rules for x).
-  template <class Fn>
-  void for_each_neighbour_of_point(const Vec<Dim>& x, std::span<const Vec<Dim>> positions, Fn&& fn) const {
-    neighbours_in(x, positions, [&](auto&& cell) { for_each_stencil_cell_at(x, cell); }, fn);
-  }
-
   Real support() const { return support_; }
   const Domain<Dim>& domain() const { return domain_; }
   Index num_cells() const { return num_cells_; }
   const std::array<Index, Dim>& cells_per_axis() const { return cells_; }
 
  private:
-  // fn(b, r_ab, r2) for the particles b within the support of x among the cells `stencil` visits.
-  template <class Stencil, class Fn>
-  void neighbours_in(const Vec<Dim>& x, std::span<const Vec<Dim>> positions, Stencil&& stencil, Fn&& fn) const {
-    const Real s2 = support_ * support_;
-    stencil([&](Index begin, Index end, const Vec<Dim>& s) {
-      for (Index b = begin; b < end; ++b) {
-        const Vec<Dim> r_ab = (x - positions[static_cast<std::size_t>(b)]) + s;
-        const Real r2 = r_ab.squaredNorm();
-        if (r2 < s2) fn(b, r_ab, r2);
-      }
-    });
-  }
-
   template <class Fn>
   void for_each_stencil_cell_of(const std::array<Index, Dim>& ca, Fn&& fn) const {
     std::array<std::array<Index, 3>, Dim> nbr{};

@@ -1,17 +1,29 @@
 #pragma once
-// The neighbour pairs of one evaluation, found once and swept by every stage. build() walks the
-// cell grid's 3^Dim stencil for each owned particle and keeps the pairs inside the support, in
-// the grid's own order: a sum over this list is bitwise the sum over the grid, for any thread
-// count. A pair holds b, |r_ab| and the periodic image of its stencil cell (16 bytes in double);
-// r_ab = (x_a - x_b) + s is recomputed from the positions, which are small and in cache, as the
-// grid computes it, rather than streamed from the list: the sweeps read half the bytes. The walk
-// is branch-free (every candidate is written, the end of the list advances only for a pair
-// inside the support: about two thirds of the candidates are outside, a branch the predictor
+// The neighbour pairs of one evaluation, swept by every stage, for a range of query particles:
+// the owned fluid particles (their pairs with every particle of the grid, and of the walls' grid
+// if any), or the wall particles (their pairs with the fluid's grid). A pair holds b, |r_ab| and
+// the periodic image of its stencil cell (16 bytes in double); r_ab = (x_a - x_b) + s is
+// recomputed from the positions, which are small and in cache, as the grid computes it, rather
+// than streamed from the list: the sweeps read half the bytes.
+//
+// Verlet list with a skin: when the grid was built for a reach larger than the pair support
+// (support + skin), build() keeps every candidate within the reach (b and its image, 8 bytes)
+// and refresh() lists, from the candidates alone, the pairs within the support at the current
+// positions. The candidates stay valid while no particle has moved by half the skin since the
+// build (two particles approaching each other close the gap by at most the skin): the caller
+// tracks that and rebuilds. With reach == support no candidates are kept, build() lists the
+// pairs directly, and refresh() must not be called (a rebuild every evaluation).
+//
+// Either way the pairs of a are in the grid's order of the last build and every pair within the
+// support is there with bitwise the grid's r_ab and r = sqrt(r2): a sum over this list is
+// bitwise the same for any thread count. The walks are branch-free (every candidate is
+// written, the end of the list advances only for one inside the radius: a branch the predictor
 // cannot learn), and the square root is taken once per pair here instead of in every sweep.
-// Each thread fills its own buffer for its static block of particles; the buffers keep their
-// size from step to step, so a warm build allocates nothing.
+// Each thread fills its own block of the query particles; the buffers keep their size from
+// build to build, so a warm build or refresh allocates nothing.
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -27,63 +39,95 @@ namespace sphst {
 template <int Dim>
 class NeighbourList {
  public:
-  // The pairs of particles 0 .. owned-1 with every particle the grid holds; the grid must have
-  // been built on these positions (and the particles reordered by it). With `walls`, also their
-  // pairs with the particles of that grid, built on positions[owned ..] (the wall particles,
-  // which follow the owned ones): a's fluid neighbours come first, then its wall neighbours. The
-  // list reads `positions` again in for_each_pair: valid until they move.
+  // The pairs of particles 0 .. owned-1 with every particle the grid holds, within `support`
+  // (at most the grid's support, its default); the grid must have been built on these positions
+  // (and the particles reordered by it). With `walls`, also their pairs with the particles of
+  // that grid, built on positions[owned ..] (the wall particles, which follow the owned ones):
+  // a's fluid neighbours come first, then its wall neighbours. The list reads `positions` again
+  // in refresh() and for_each_pair: valid while the span stays valid (the positions may move).
   void build(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index owned,
-             const CellGrid<Dim>* walls = nullptr) {
-    if (positions.size() > UINT32_MAX)
-      throw std::length_error("NeighbourList: more than 2^32 - 1 particles in one list (split the domain)");
-    support_ = grid.support();
-    positions_ = positions;
-    for (int image = 0; image < images; ++image)
-      for (int k = 0, code = image; k < Dim; ++k, code /= 3) {
-        const Real L = grid.domain().length(k);
-        shift_[static_cast<std::size_t>(image)][k] = code % 3 == 0 ? Real(0) : code % 3 == 1 ? L : -L;
-      }
-    pairs_of_.resize(static_cast<std::size_t>(owned));
-#pragma omp parallel
-    {
-      const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#pragma omp single
-      if (blocks_.size() != static_cast<std::size_t>(threads)) blocks_.resize(static_cast<std::size_t>(threads));
-      Block& block = blocks_[static_cast<std::size_t>(t)];
-      const Index begin = owned * t / threads, end = owned * (t + 1) / threads;
-      block.start.resize(static_cast<std::size_t>(end - begin) + 1);
+             const CellGrid<Dim>* walls = nullptr, Real support = 0) {
+    build_lists(grid, positions, 0, owned, support, [&](Index a, auto&& cell) {
+      grid.for_each_stencil_cell(a, cell);
+      if (walls)
+        walls->for_each_stencil_cell_at(positions[static_cast<std::size_t>(a)],
+                                        [&](Index begin, Index end, const Vec<Dim>& s) { cell(begin + owned, end + owned, s); });
+    });
+  }
+
+  // The pairs of the points positions[first .. first+count-1] (the wall particles, which need
+  // not be the grid's) with the particles of `grid` (positions[0 ..], the fluid's), within
+  // `support` (default: the grid's).
+  void build_for_points(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index first, Index count,
+                        Real support = 0) {
+    build_lists(grid, positions, first, count, support, [&](Index a, auto&& cell) {
+      grid.for_each_stencil_cell_at(positions[static_cast<std::size_t>(a)], cell);
+    });
+  }
+
+  // The pairs within the support at the current positions, from the candidates of the last
+  // build (requires keeps_candidates()).
+  void refresh() {
+    if (!keeps_candidates())
+      throw std::logic_error("NeighbourList::refresh: the list was built without a skin (rebuild it instead)");
+    const Real s2 = support_ * support_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t t = 0; t < blocks_.size(); ++t) {
+      Block& block = blocks_[t];
       std::size_t count = 0;
-      for (Index a = begin; a < end; ++a) {
-        block.start[static_cast<std::size_t>(a - begin)] = count;
-        count = append_pairs(a, 0, block.pairs, count, [&](auto&& fn) { grid.for_each_stencil_cell(a, fn); });
-        if (walls)
-          count = append_pairs(a, owned, block.pairs, count,
-                               [&](auto&& fn) { walls->for_each_stencil_cell_at(positions[static_cast<std::size_t>(a)], fn); });
+      for (Index a = block.begin; a < block.end; ++a) {
+        const std::size_t i = static_cast<std::size_t>(a - block.begin);
+        block.start[i] = count;
+        const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
+        Pair* out = block.pairs.data() + count;  // room for every candidate since the build
+        for (std::size_t c = block.candidate_start[i]; c < block.candidate_start[i + 1]; ++c) {
+          const Candidate q = block.candidates[c];
+          const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
+          const Real r2 = r_ab.squaredNorm();
+          *out = Pair{r2, q.b, q.image};
+          out += r2 < s2;
+        }
+        count = finish_pairs(block.pairs, count, static_cast<std::size_t>(out - block.pairs.data()));
       }
       block.start.back() = block.count = count;
-      for (Index a = begin; a < end; ++a) {  // pointers only once the buffer stops growing
-        const std::size_t i = static_cast<std::size_t>(a - begin);
-        pairs_of_[static_cast<std::size_t>(a)] =
-            std::span<const Pair>(block.pairs.data() + block.start[i], block.start[i + 1] - block.start[i]);
-      }
+      point_at_pairs(block);
     }
   }
 
-  // Calls fn(b, r_ab, r) for every neighbour b of owned particle a (a itself included, r = 0),
-  // in CellGrid::for_each_neighbour's order and with its r_ab, bitwise.
+  // Calls fn(b, r_ab, r) for every neighbour b of query particle a (a itself included, r = 0,
+  // when it is one of the grid's), in CellGrid::for_each_neighbour's order at the last build
+  // and with its r_ab, bitwise.
   template <class Fn>
   void for_each_pair(Index a, Fn&& fn) const {
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
-    for (const Pair& q : pairs_of_[static_cast<std::size_t>(a)]) {
+    for (const Pair& q : pairs_of_[static_cast<std::size_t>(a - first_)]) {
       const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
       fn(static_cast<Index>(q.b), r_ab, q.r);
     }
   }
 
   Real support() const { return support_; }
+  // The radius the candidates were found within: support() plus the skin.
+  Real reach() const { return reach_; }
+  bool keeps_candidates() const { return reach_ > support_; }
+  // The pairs within the support.
   Index size() const {
     Index n = 0;
     for (const Block& block : blocks_) n += static_cast<Index>(block.count);
+    return n;
+  }
+  // The candidates of the last build (0 without a skin).
+  Index candidates() const {
+    Index n = 0;
+    for (const Block& block : blocks_) n += static_cast<Index>(block.candidate_start.empty() ? 0 : block.candidate_start.back());
+    return n;
+  }
+  // The bytes the list holds (its buffers' capacity), for the memory report.
+  std::size_t bytes() const {
+    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>);
+    for (const Block& block : blocks_)
+      n += block.pairs.capacity() * sizeof(Pair) + block.candidates.capacity() * sizeof(Candidate) +
+           (block.start.capacity() + block.candidate_start.capacity()) * sizeof(std::size_t);
     return n;
   }
 
@@ -95,11 +139,17 @@ class NeighbourList {
     std::uint32_t b;      // the neighbour's index
     std::uint32_t image;  // its stencil cell's periodic shift: shift_[image]
   };
+  struct Candidate {
+    std::uint32_t b, image;
+  };
 
   struct alignas(64) Block {  // one per thread, on its own cache lines
-    std::vector<Pair> pairs;  // pairs[0 .. count-1] are the block's; the rest is room
+    Index begin = 0, end = 0;      // its query particles
+    std::vector<Pair> pairs;       // pairs[0 .. count-1] are the block's; the rest is room
     std::size_t count = 0;
-    std::vector<std::size_t> start;
+    std::vector<std::size_t> start;  // a's pairs are pairs[start[a - begin] ..]
+    std::vector<Candidate> candidates;
+    std::vector<std::size_t> candidate_start;
   };
 
   // The image code of a stencil cell's shift s: digit k is 0, 1 or 2 for s_k = 0, +L_k, -L_k.
@@ -109,34 +159,99 @@ class NeighbourList {
     return code;
   }
 
-  // Writes a's pairs with the particles of the stencil cells `stencil` visits (a grid's cells
-  // [begin, end) hold particles offset + begin .. offset + end - 1) from pairs[count] on (growing
-  // the buffer when a cell's candidates might not fit) and returns the new end.
-  template <class Stencil>
-  std::size_t append_pairs(Index a, Index offset, std::vector<Pair>& pairs, std::size_t count,
-                           Stencil&& stencil) const {
+  // stencils(a, cell) calls cell(begin, end, s) for each stencil cell of query a: the
+  // particles begin .. end-1 are candidates with pair vector (x_a - x_b) + s.
+  template <class Stencils>
+  void build_lists(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index first, Index count,
+                   Real support, Stencils&& stencils) {
+    if (positions.size() > UINT32_MAX)
+      throw std::length_error("NeighbourList: more than 2^32 - 1 particles in one list (split the domain)");
+    reach_ = grid.support();
+    support_ = support > 0 ? support : reach_;
+    if (support_ > reach_) throw std::invalid_argument("NeighbourList: the pair support exceeds the grid's cell reach");
+    positions_ = positions;
+    first_ = first;
+    for (int image = 0; image < images; ++image)
+      for (int k = 0, code = image; k < Dim; ++k, code /= 3) {
+        const Real L = grid.domain().length(k);
+        shift_[static_cast<std::size_t>(image)][k] = code % 3 == 0 ? Real(0) : code % 3 == 1 ? L : -L;
+      }
+    pairs_of_.resize(static_cast<std::size_t>(count));
+#pragma omp parallel
+    {
+      const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+      if (blocks_.size() != static_cast<std::size_t>(threads)) blocks_.resize(static_cast<std::size_t>(threads));
+      Block& block = blocks_[static_cast<std::size_t>(t)];
+      block.begin = first + count * t / threads;
+      block.end = first + count * (t + 1) / threads;
+      block.start.resize(static_cast<std::size_t>(block.end - block.begin) + 1);
+      if (keeps_candidates()) {
+        block.candidate_start.resize(block.start.size());
+        std::size_t n = 0;
+        for (Index a = block.begin; a < block.end; ++a) {
+          block.candidate_start[static_cast<std::size_t>(a - block.begin)] = n;
+          n = append_within(a, reach_, block.candidates, n, stencils, [](Real, std::uint32_t b, std::uint32_t image) {
+            return Candidate{b, image};
+          });
+        }
+        block.candidate_start.back() = n;
+        if (block.pairs.size() < n) block.pairs.resize(n);  // refresh() writes at most every candidate
+      } else {
+        block.candidates.clear();
+        block.candidate_start.clear();
+        std::size_t n = 0;
+        for (Index a = block.begin; a < block.end; ++a) {
+          block.start[static_cast<std::size_t>(a - block.begin)] = n;
+          const std::size_t kept = append_within(a, reach_, block.pairs, n, stencils,
+                                                 [](Real r2, std::uint32_t b, std::uint32_t image) { return Pair{r2, b, image}; });
+          n = finish_pairs(block.pairs, n, kept);
+        }
+        block.start.back() = block.count = n;
+        point_at_pairs(block);  // pointers only once the buffer stops growing
+      }
+    }
+    if (keeps_candidates()) refresh();
+  }
+
+  // Writes make(r2, b, image) for every candidate b of query a within `radius` from out[count]
+  // on (growing the buffer when a cell's candidates might not fit) and returns the new end.
+  template <class Out, class Stencils, class Make>
+  std::size_t append_within(Index a, Real radius, std::vector<Out>& out, std::size_t count, Stencils& stencils,
+                            Make&& make) const {
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
-    const Real s2 = support_ * support_;
-    const std::size_t first = count;
-    stencil([&](Index cell_begin, Index cell_end, const Vec<Dim>& s) {
-      const Index begin = cell_begin + offset, end = cell_end + offset;
-      if (pairs.size() < count + static_cast<std::size_t>(end - begin))
-        pairs.resize(2 * (count + static_cast<std::size_t>(end - begin)));
+    const Real r2_max = radius * radius;
+    stencils(a, [&](Index begin, Index end, const Vec<Dim>& s) {
+      if (out.size() < count + static_cast<std::size_t>(end - begin)) out.resize(2 * (count + static_cast<std::size_t>(end - begin)));
       const std::uint32_t image = image_of(s);
-      Pair* out = pairs.data() + count;
+      Out* next = out.data() + count;
       for (Index b = begin; b < end; ++b) {
         const Vec<Dim> r_ab = (xa - positions_[static_cast<std::size_t>(b)]) + s;
         const Real r2 = r_ab.squaredNorm();
-        *out = Pair{r2, static_cast<std::uint32_t>(b), image};  // r2 for now: its root below, kept pairs only
-        out += r2 < s2;
+        *next = make(r2, static_cast<std::uint32_t>(b), image);
+        next += r2 < r2_max;
       }
-      count = static_cast<std::size_t>(out - pairs.data());
+      count = static_cast<std::size_t>(next - out.data());
     });
-    for (std::size_t i = first; i < count; ++i) pairs[i].r = std::sqrt(pairs[i].r);
     return count;
   }
 
-  Real support_ = 0;
+  // The pairs [first, end) hold r2 in place of r: takes the roots and returns end.
+  static std::size_t finish_pairs(std::vector<Pair>& pairs, std::size_t first, std::size_t end) {
+    for (std::size_t i = first; i < end; ++i) pairs[i].r = std::sqrt(pairs[i].r);
+    return end;
+  }
+
+  void point_at_pairs(const Block& block) {
+    for (Index a = block.begin; a < block.end; ++a) {
+      const std::size_t i = static_cast<std::size_t>(a - block.begin);
+      pairs_of_[static_cast<std::size_t>(a - first_)] =
+          std::span<const Pair>(block.pairs.data() + block.start[i], block.start[i + 1] - block.start[i]);
+    }
+  }
+
+  Real support_ = 0, reach_ = 0;
+  Index first_ = 0;
   std::span<const Vec<Dim>> positions_;
   std::array<Vec<Dim>, images> shift_{};
   std::vector<Block> blocks_;

@@ -72,11 +72,11 @@ class FluidModel {
   void allocate(Particles<Dim>& particles, Rates<Dim>& rates) const;
 
   // Density (summation), pressure (EOS), the wall particles' state (physics/wall_boundary.hpp)
-  // and every selected rate at the current state, over the pairs of `neighbours` (built on the
-  // current, cell-sorted positions with support()). `fluid_grid`, the grid the owned particles
-  // were sorted by, is needed only when there are wall particles.
+  // and every selected rate at the current state, over the pairs of `neighbours` (within
+  // support() at the current positions). `wall_neighbours`, the wall particles' pairs with the
+  // owned ones (NeighbourList::build_for_points), is needed only when there are wall particles.
   void evaluate(Particles<Dim>& particles, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates, StageTimers& timers,
-                const CellGrid<Dim>* fluid_grid = nullptr) const;
+                const NeighbourList<Dim>* wall_neighbours = nullptr) const;
 
   // Sum of m u(rho) over owned particles (storage order).
   Real compressional_energy(const Particles<Dim>& particles) const;

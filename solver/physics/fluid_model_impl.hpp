@@ -220,8 +220,8 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
 
 template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
-                               StageTimers& timers, const CellGrid<Dim>* fluid_grid) const {
-  if (p.walls > 0 && !fluid_grid) throw std::invalid_argument("FluidModel::evaluate: wall particles need the fluid's grid");
+                               StageTimers& timers, const NeighbourList<Dim>* wall_neighbours) const {
+  if (p.walls > 0 && !wall_neighbours) throw std::invalid_argument("FluidModel::evaluate: wall particles need their neighbour list");
   with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] {
@@ -242,7 +242,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
       });
     });
     if (p.walls > 0)
-      timers.time("walls", [&] { update_wall_particles(kernel, *fluid_grid, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
+      timers.time("walls", [&] { update_wall_particles(kernel, *wall_neighbours, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
     const auto for_each_st_input = [&](auto&& fn) {
       for_each_surface_tension_input<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface, fn);
     };

@@ -12,33 +12,33 @@
 // keeps p = 0 and its phase's rest density.
 #include <limits>
 
-#include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/equation_of_state.hpp"
 
 namespace sphst {
 
-// The wall particles [owned, owned + walls) from the fluid particles [0, owned), which `fluid_grid`
-// was built on (and the particles reordered by). Each wall writes only its own entries.
+// The wall particles [owned, owned + walls) from the fluid particles [0, owned) that
+// `wall_neighbours` lists for them (NeighbourList::build_for_points). Each wall writes only its
+// own entries.
 template <class Kernel, int Dim>
-void update_wall_particles(const Kernel& kernel, const CellGrid<Dim>& fluid_grid, Particles<Dim>& p, const EquationOfState& eos,
-                           const Vec<Dim>& gravity, Real wall_volume) {
-  const std::span<const Vec<Dim>> fluid_positions(p.position.data(), static_cast<std::size_t>(p.owned));
+void update_wall_particles(const Kernel& kernel, const NeighbourList<Dim>& wall_neighbours, Particles<Dim>& p,
+                           const EquationOfState& eos, const Vec<Dim>& gravity, Real wall_volume) {
 #pragma omp parallel for schedule(static)
   for (Index w = p.owned; w < p.owned + p.walls; ++w) {
     const auto sw = static_cast<std::size_t>(w);
     Real sum_W = 0, sum_pW = 0, sum_cW = 0, nearest = std::numeric_limits<Real>::infinity();
     Vec<Dim> sum_rho_rW = Vec<Dim>::Zero(), sum_vW = Vec<Dim>::Zero();
     std::int32_t phase = p.phase[sw];
-    fluid_grid.for_each_neighbour_of_point(p.position[sw], fluid_positions, [&](Index f, const Vec<Dim>& r_wf, Real r2) {
+    wall_neighbours.for_each_pair(w, [&](Index f, const Vec<Dim>& r_wf, Real r) {
       const auto sf = static_cast<std::size_t>(f);
-      const Real W = kernel.W(std::sqrt(r2));
+      const Real W = kernel.W(r);
       sum_W += W;
       sum_pW += p.pressure[sf] * W;
       sum_rho_rW += p.density[sf] * W * r_wf;
       sum_vW += W * p.velocity[sf];
       sum_cW += W * p.color[sf];
-      if (r2 < nearest) nearest = r2, phase = p.phase[sf];
+      if (r < nearest) nearest = r, phase = p.phase[sf];
     });
     p.phase[sw] = phase;
     if (sum_W > 0) {

@@ -113,6 +113,7 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
     summary.particle_steps_per_second =
         summary.wall_seconds > 0 ? static_cast<double>(step) * static_cast<double>(summary.particles) / summary.wall_seconds : 0;
     summary.stage_seconds = sim.timers().seconds();
+    summary.neighbour_list_builds = cursor.neighbour_list_builds + sim.neighbour_builds();
   };
   try {
     sim.timers().add(cursor.stage_seconds);
@@ -122,14 +123,16 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
     ProgressReporter progress(step, t, scene.t_end, summary.particles, options.terminal, options.progress_interval);
 
     auto write_particles = [&] {
-      sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles())); });
+      sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles(), sim.domain())); });
     };
     auto write_checkpoint_now = [&] {
       diagnostics_csv.flush();
       const RunCursor now{step, t, cursor.initial_kinetic_energy, wall_seconds(), sim.timers().seconds(),
-                          cursor.scene_hash, diagnostics_csv.bytes(), pvd.entries()};
+                          cursor.neighbour_list_builds + sim.neighbour_builds(), cursor.scene_hash,
+                          diagnostics_csv.bytes(), pvd.entries()};
       const std::filesystem::path name = checkpoint_file_name(step);
       sim.timers().time("checkpoint", [&] { write_checkpoint(options.out_dir / name, now, sim.particles(), sim.rates()); });
+      sim.rebuild_neighbours_at_next_evaluation();  // as the run restarted from it will: bitwise the same
       summary.last_checkpoint = name.string();
     };
     auto next_time_step = [&] {

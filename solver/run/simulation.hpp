@@ -1,10 +1,16 @@
 #pragma once
-// One simulation: the particles, the cell grid, the flow model, and the scene's integrator.
-// The particles are re-sorted by cell right before every evaluation, so rates are always in
-// the current storage order and are consumed before the next sort; only state that lives
-// across a sort (positions, velocities, densities, integrator copies) is reordered.
+// One simulation: the particles, the cell grid, the neighbour lists, the flow model, and the
+// scene's integrator. The neighbour lists are Verlet lists with the scene's skin: rebuilt, with
+// the particles wrapped into the periodic domain and re-sorted by cell, before an evaluation at
+// which some particle has moved by half the skin since the last build (or at every evaluation
+// when the skin is 0), and only refreshed otherwise. Between rebuilds a particle may stand up to
+// half the skin beyond a periodic boundary. Rates are always in the current storage order and
+// are consumed before the next sort; only state that lives across a sort (positions,
+// velocities, densities, integrator copies) is reordered.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "neighbours/cell_grid.hpp"
@@ -53,6 +59,13 @@ class Simulation {
   const Rates<Dim>& rates() const { return rates_; }
   const FluidModel<Dim>& model() const { return model_; }
   StageTimers& timers() { return timers_; }
+  const NeighbourList<Dim>& neighbours() const { return neighbours_; }
+  const Domain<Dim>& domain() const { return domain_; }
+  // The neighbour lists built so far (each build sorts the particles by cell).
+  Index neighbour_builds() const { return neighbour_builds_; }
+  // Makes the next evaluation rebuild the neighbour lists: a checkpoint calls it, so that a run
+  // restarted from the checkpoint (whose first evaluation builds them) continues bitwise.
+  void rebuild_neighbours_at_next_evaluation() { rebuild_ = true; }
 
   // The stability limits at the current state (FORMULATION.md §5).
   std::array<TimeStepLimit, 4> time_step_limits(Real max_speed) const {
@@ -79,14 +92,51 @@ class Simulation {
   }
 
  private:
-  // Sorts the owned particles by cell (the walls keep their once-sorted order), lists the pairs
-  // and evaluates the rates.
+  // Rebuilds the neighbour lists if they are stale, refreshes them otherwise, and evaluates the
+  // rates.
   void evaluate() {
-    const std::span<const Vec<Dim>> owned(particles_.position.data(), static_cast<std::size_t>(particles_.owned));
-    timers_.time("grid_build", [&] { reorder_.apply(particles_, grid_.build(owned)); });
-    const CellGrid<Dim>* walls = particles_.walls > 0 ? &wall_grid_ : nullptr;
-    timers_.time("neighbour_list", [&] { neighbours_.build(grid_, particles_.position, particles_.owned, walls); });
-    model_.evaluate(particles_, neighbours_, rates_, timers_, &grid_);
+    if (neighbour_lists_are_stale()) {
+      rebuild_neighbour_lists();
+    } else {
+      timers_.time("neighbour_list", [&] {
+        neighbours_.refresh();
+        if (particles_.walls > 0) wall_neighbours_.refresh();
+      });
+    }
+    model_.evaluate(particles_, neighbours_, rates_, timers_, particles_.walls > 0 ? &wall_neighbours_ : nullptr);
+  }
+
+  // True when a rebuild is due: no skin, a forced rebuild, or some owned particle has moved by
+  // (nearly) half the skin since the last build. The slack covers the round-off of the pair
+  // vectors the lists compare: a few units in the last place of the largest coordinate.
+  bool neighbour_lists_are_stale() const {
+    if (rebuild_ || !neighbours_.keeps_candidates()) return true;
+    const Real slack = 16 * std::numeric_limits<Real>::epsilon() * coordinate_scale_;
+    const Real half_skin = Real(0.5) * (neighbours_.reach() - neighbours_.support()) - slack;
+    Real max_d2 = 0;  // a max reduction: the same for any thread count
+    const auto& x = particles_.position;
+#pragma omp parallel for schedule(static) reduction(max : max_d2)
+    for (Index a = 0; a < particles_.owned; ++a)
+      max_d2 = std::max(max_d2, (x[static_cast<std::size_t>(a)] - built_at_[static_cast<std::size_t>(a)]).squaredNorm());
+    return !(max_d2 < half_skin * half_skin);  // a non-finite position rebuilds too
+  }
+
+  // Wraps the owned particles into the periodic domain, sorts them by cell (the walls keep their
+  // once-sorted order) and lists the pairs of the fluid particles and of the walls.
+  void rebuild_neighbour_lists() {
+    auto& p = particles_;
+    timers_.time("grid_build", [&] {
+      for_each_owned_particle(p.owned, [&](Index a) { p.position[static_cast<std::size_t>(a)] = domain_.wrap(p.position[static_cast<std::size_t>(a)]); });
+      reorder_.apply(p, grid_.build(std::span<const Vec<Dim>>(p.position.data(), static_cast<std::size_t>(p.owned))));
+    });
+    const CellGrid<Dim>* walls = p.walls > 0 ? &wall_grid_ : nullptr;
+    timers_.time("neighbour_list", [&] {
+      neighbours_.build(grid_, p.position, p.owned, walls, model_.support());
+      if (walls) wall_neighbours_.build_for_points(grid_, p.position, p.owned, p.walls, model_.support());
+    });
+    if (neighbours_.keeps_candidates()) built_at_.assign(p.position.begin(), p.position.begin() + p.owned);  // the sorted ones
+    rebuild_ = false;
+    ++neighbour_builds_;
   }
 
   // The wall particles never move: sorted by cell once, into their own grid.
@@ -100,8 +150,21 @@ class Simulation {
       : integrator_(scene.time.integrator),
         domain_(make_domain<Dim>(scene)),
         model_(scene, surface_tension),
-        grid_(domain_, model_.support()),
-        wall_grid_(domain_, model_.support()) {}
+        grid_(domain_, neighbour_reach(scene, domain_, model_.support())),
+        wall_grid_(domain_, grid_.support()) {
+    for (int k = 0; k < Dim; ++k)
+      coordinate_scale_ = std::max({coordinate_scale_, std::abs(domain_.min[k]), std::abs(domain_.max[k])});
+    coordinate_scale_ += grid_.support();
+  }
+
+  // The radius the Verlet lists find candidates within: (1 + skin) x the support, less where a
+  // periodic axis is shorter than twice that (at most one image of a particle within the reach).
+  static Real neighbour_reach(const SceneConfig& scene, const Domain<Dim>& domain, Real support) {
+    Real reach = (1 + scene.skin) * support;
+    for (int k = 0; k < Dim; ++k)
+      if (domain.periodic[k]) reach = std::min(reach, Real(0.5) * domain.length(k));
+    return std::max(reach, support);
+  }
 
   // The rate arrays and the optional particle arrays the models and the integrator use.
   void allocate_state() {
@@ -130,7 +193,7 @@ class Simulation {
           p.density[s] = p.density0[s] + 0.5 * dt * rates_.density_rate[s];
         }
         if (!p.internal_energy.empty()) p.internal_energy[s] += 0.5 * dt * rates_.energy_rate[s];
-        p.position[s] = domain_.wrap(p.position[s] + dt * moving_velocity(s));
+        p.position[s] += dt * moving_velocity(s);
       });
     });
     evaluate();
@@ -155,7 +218,7 @@ class Simulation {
         const auto s = static_cast<std::size_t>(a);
         p.position0[s] = p.position[s];
         p.velocity0[s] = p.velocity[s];
-        p.position[s] = domain_.wrap(p.position[s] + 0.5 * dt * moving_velocity(s));
+        p.position[s] += 0.5 * dt * moving_velocity(s);
         p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
         if (continuity) {
           p.density0[s] = p.density[s];
@@ -171,7 +234,7 @@ class Simulation {
     timers_.time("integration", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
-        p.position[s] = domain_.wrap(p.position0[s] + dt * moving_velocity(s));
+        p.position[s] = p.position0[s] + dt * moving_velocity(s);
         p.velocity[s] = p.velocity0[s] + dt * rates_.acceleration[s];
         if (continuity) p.density[s] = p.density0[s] + dt * rates_.density_rate[s];
         if (thermal) p.internal_energy[s] = p.internal_energy0[s] + dt * rates_.energy_rate[s];
@@ -192,9 +255,14 @@ class Simulation {
   IntegratorType integrator_;
   Domain<Dim> domain_;
   FluidModel<Dim> model_;
-  CellGrid<Dim> grid_;       // the owned particles', rebuilt every evaluation
+  CellGrid<Dim> grid_;       // the owned particles', rebuilt with the lists
   CellGrid<Dim> wall_grid_;  // the wall particles', built once
-  NeighbourList<Dim> neighbours_;
+  NeighbourList<Dim> neighbours_;       // the owned particles' pairs
+  NeighbourList<Dim> wall_neighbours_;  // the wall particles' pairs with the owned ones
+  std::vector<Vec<Dim>> built_at_;      // the owned particles' positions at the last build
+  Real coordinate_scale_ = 0;           // the largest coordinate in the domain, plus the reach
+  bool rebuild_ = true;
+  Index neighbour_builds_ = 0;
   Particles<Dim> particles_;
   ParticleReorderer<Dim> reorder_;
   Rates<Dim> rates_;

@@ -33,6 +33,7 @@ void read_discretization(SceneDocument& doc, SceneConfig& config) {
     doc.fail("discretization.kernel", error.what());
   }
   config.hdx = positive(doc, "discretization.hdx");
+  config.skin = non_negative(doc, "discretization.skin", config.skin);
 }
 
 void read_phases(SceneDocument& doc, SceneConfig& config) {

@@ -69,6 +69,10 @@ struct SceneConfig {
   Real dx = 0;  // initial particle spacing (> 0)
   KernelType kernel = KernelType::quintic;
   Real hdx = 0;  // h / dx (> 0)
+  // The Verlet-list skin as a fraction of the support radius (>= 0): pairs are listed within
+  // (1 + skin) x the support and the list is rebuilt once a particle has moved by half the
+  // margin; 0 rebuilds it every evaluation.
+  Real skin = 0.1;
 
   std::vector<PhaseConfig> phases;  // [[phase]], at least one
 

@@ -284,6 +284,16 @@ std::optional<double> period_from_crossings(const std::vector<double>& t, const 
   return 2 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
 }
 
+std::optional<double> first_period_about(const std::vector<double>& t, const std::vector<double>& y, double level) {
+  std::vector<double> crossings;
+  for (std::size_t i = 1; i < y.size() && crossings.size() < 2; ++i) {
+    const double a = y[i - 1] - level, b = y[i] - level;
+    if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+  }
+  if (crossings.size() < 2) return std::nullopt;
+  return 2 * (crossings[1] - crossings[0]);
+}
+
 std::optional<double> sample_period(const DropCaseResult& result, double DropSample::*quantity) {
   std::vector<double> t, y;
   for (const DropSample& s : result.samples) t.push_back(s.t), y.push_back(s.*quantity);

@@ -132,6 +132,10 @@ double capillary_number(const DropCaseResult& result, double t_from);
 // semi-axis moves in particle steps) makes no spurious crossings. Empty below two crossings.
 std::optional<double> period_from_crossings(const std::vector<double>& t, const std::vector<double>& y);
 
+// The first period of a sampled signal that oscillates about `level`: twice the time between its
+// first two crossings of it (linearly interpolated). Empty below two crossings.
+std::optional<double> first_period_about(const std::vector<double>& t, const std::vector<double>& y, double level);
+
 // The period of one sampled quantity of a run (e.g. &DropSample::deformation) by period_from_crossings.
 std::optional<double> sample_period(const DropCaseResult& result, double DropSample::*quantity);
 

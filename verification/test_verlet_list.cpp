@@ -1,0 +1,207 @@
+// The Verlet list with a skin (neighbours/neighbour_list.hpp, run/simulation.hpp): refreshed
+// from its candidates after every particle has moved by less than half the skin, it holds
+// exactly the brute-force pairs within the support, periodic images included; in a run it holds
+// them at every step, rebuilding when a particle is fast enough to need it and only then; runs
+// on 1 and 2 threads are bitwise the same; a skin of 0 rebuilds at every evaluation.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "flow_test_support.hpp"
+#include "neighbours/cell_grid.hpp"
+#include "neighbours/neighbour_list.hpp"
+#include "setup/make_particles.hpp"
+#include "setup/scene_domain.hpp"
+
+namespace sphst {
+namespace {
+
+// b -> |r_ab| for every neighbour b of a within the support, by brute force (minimum image).
+template <int Dim>
+std::map<Index, Real> brute_force_pairs(Index a, std::span<const Vec<Dim>> x, Index candidates, const Domain<Dim>& domain,
+                                        Real support) {
+  std::map<Index, Real> pairs;
+  for (Index b = 0; b < candidates; ++b) {
+    const Real r = domain.minimum_image(x[static_cast<std::size_t>(a)] - x[static_cast<std::size_t>(b)]).norm();
+    if (r < support) pairs[b] = r;
+  }
+  return pairs;
+}
+
+// The list's pairs of query a against the brute force's: the same neighbours, r and r_ab to
+// round-off of the coordinates (the list adds the stencil's shift, the brute force rounds the
+// minimum image), and no pair twice. Pairs within 1e-12 of the support may fall either way.
+template <int Dim>
+void expect_pairs_of(Index a, const NeighbourList<Dim>& list, std::span<const Vec<Dim>> x, Index candidates,
+                     const Domain<Dim>& domain, Real support) {
+  std::map<Index, Real> expected = brute_force_pairs<Dim>(a, x, candidates, domain, support);
+  std::map<Index, Real> listed;
+  list.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
+    ASSERT_TRUE(listed.emplace(b, r).second) << "pair (" << a << ", " << b << ") listed twice";
+    const Vec<Dim> exact = domain.minimum_image(x[static_cast<std::size_t>(a)] - x[static_cast<std::size_t>(b)]);
+    ASSERT_NEAR((r_ab - exact).norm(), 0, 1e-12 * domain.length(0)) << a << ", " << b;
+    ASSERT_NEAR(r, r_ab.norm(), 1e-15 * support);
+  });
+  for (auto it = expected.begin(); it != expected.end();) {
+    const auto found = listed.find(it->first);
+    if (found == listed.end()) {
+      ASSERT_GT(it->second, support * (1 - 1e-12)) << "neighbour " << it->first << " of " << a << " missing at r = " << it->second;
+      it = expected.erase(it);
+      continue;
+    }
+    ASSERT_NEAR(found->second, it->second, 1e-12 * support);
+    listed.erase(found);
+    it = expected.erase(it);
+  }
+  for (const auto& [b, r] : listed) ASSERT_GT(r, support * (1 - 1e-12)) << "pair (" << a << ", " << b << ") beyond the support";
+}
+
+// Random particles in a box (periodic or open) sorted by a grid of reach 1.25 x support; every
+// particle then moves by up to just under half the skin in a random direction, without being
+// wrapped (some leave the periodic box, as between a run's rebuilds); the refreshed list is the
+// brute force's, on 1 and 2 threads.
+template <int Dim>
+void check_refresh_after_moves(bool periodic, unsigned seed) {
+  const Real L = 1, support = 0.16, reach = 1.25 * support, skin = reach - support;
+  Domain<Dim> domain;
+  for (int k = 0; k < Dim; ++k) {
+    domain.min[k] = 0;
+    domain.max[k] = L;
+    domain.periodic[k] = periodic;
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<Real> u(0, 1);
+  std::vector<Vec<Dim>> x(Dim == 2 ? 900 : 3000);
+  for (auto& xi : x)
+    for (int k = 0; k < Dim; ++k) xi[k] = L * u(rng);
+  CellGrid<Dim> grid(domain, reach);
+  const auto order = grid.build(x);
+  std::vector<Vec<Dim>> sorted(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) sorted[i] = x[static_cast<std::size_t>(order[i])];
+  const Index n = static_cast<Index>(sorted.size());
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    std::vector<Vec<Dim>> moved = sorted;
+    NeighbourList<Dim> list;
+    list.build(grid, moved, n, nullptr, support);
+    ASSERT_TRUE(list.keeps_candidates());
+    ASSERT_GE(list.candidates(), list.size());
+    for (auto& xi : moved) {
+      Vec<Dim> d;
+      for (int k = 0; k < Dim; ++k) d[k] = 2 * u(rng) - 1;
+      xi += (0.5 * skin * (1 - 1e-6) * u(rng) / d.norm()) * d;
+    }
+    list.refresh();
+    for (Index a = 0; a < n; ++a) expect_pairs_of<Dim>(a, list, moved, n, domain, support);
+  }
+  omp_set_num_threads(1);
+}
+
+TEST(VerletList, RefreshAfterMovesWithinHalfTheSkinHoldsEveryPair2D) {
+  check_refresh_after_moves<2>(true, 1);
+  check_refresh_after_moves<2>(false, 2);
+}
+
+TEST(VerletList, RefreshAfterMovesWithinHalfTheSkinHoldsEveryPair3D) {
+  check_refresh_after_moves<3>(true, 3);
+  check_refresh_after_moves<3>(false, 4);
+}
+
+TEST(VerletList, RefreshWithoutASkinIsRefused) {
+  Domain<2> domain;
+  domain.max = Vec<2>(1, 1);
+  CellGrid<2> grid(domain, 0.2);
+  std::vector<Vec<2>> x = {Vec<2>(0.1, 0.1), Vec<2>(0.2, 0.1)};
+  grid.build(x);
+  NeighbourList<2> list;
+  list.build(grid, x, 2);
+  EXPECT_FALSE(list.keeps_candidates());
+  EXPECT_THROW(list.refresh(), std::logic_error);
+}
+
+// A two-phase periodic box with random velocities of speed 1 (Mach 0.1), and one particle 30 x
+// faster: it crosses half the skin every few steps and forces rebuilds.
+SceneConfig stirred_box(Real skin) {
+  SceneConfig scene = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.3, true);
+  scene.regions = {test::band_region(0.125, 0.375)};
+  scene.initial_velocity = {InitialVelocityConfig::Type::random, 1.0, 7};
+  scene.skin = skin;
+  return scene;
+}
+
+Particles<2> with_a_fast_particle(Particles<2> p) {
+  p.velocity[17] = Vec<2>(30.0, 12.0);
+  return p;
+}
+
+TEST(VerletList, HoldsEveryPairAtEveryStepOfARunAndRebuildsOnlyWhenNeeded) {
+  for (bool fast : {false, true}) {
+    const SceneConfig scene = stirred_box(0.1);
+    Particles<2> p = make_particles<2>(scene);
+    if (fast) p = with_a_fast_particle(std::move(p));
+    Simulation<2> sim(scene, std::move(p));
+    const Domain<2> domain = make_domain<2>(scene);
+    const Real dt = 2e-4;
+    const int steps = 60;
+    for (int step = 0; step < steps; ++step) {
+      sim.step(dt);
+      const auto& particles = sim.particles();
+      for (Index a = 0; a < particles.owned; ++a)
+        expect_pairs_of<2>(a, sim.neighbours(), particles.position, particles.owned, domain, sim.model().support());
+      if (HasFatalFailure()) return;
+    }
+    // The slow particles move about 2e-4 per step against a half skin of 0.1 x 3 x 1.3 x 0.02 / 2
+    // = 3.9e-3: about 20 steps per build. The fast one moves 6.5e-3 per step: a build every step.
+    const Index builds = sim.neighbour_builds();
+    if (fast) EXPECT_GE(builds, steps) << "the fast particle crosses half the skin every step";
+    else EXPECT_LT(builds, steps / 5) << "the list is reused";
+    EXPECT_GE(builds, 2);
+  }
+}
+
+TEST(VerletList, SkinZeroRebuildsAtEveryEvaluation) {
+  for (IntegratorType integrator : {IntegratorType::verlet, IntegratorType::pec}) {
+    SceneConfig scene = stirred_box(0);
+    scene.time.integrator = integrator;
+    Simulation<2> sim(scene, make_particles<2>(scene));
+    const int steps = 5;
+    for (int step = 0; step < steps; ++step) sim.step(1e-4);
+    const int evaluations_per_step = integrator == IntegratorType::verlet ? 1 : 2;
+    EXPECT_EQ(sim.neighbour_builds(), 1 + evaluations_per_step * steps);
+    EXPECT_FALSE(sim.neighbours().keeps_candidates());
+  }
+}
+
+// Positions and velocities after 40 steps with list reuse and a forced rebuild now and then, on
+// 1 and 2 threads: bitwise the same.
+TEST(VerletList, RunIsBitwiseTheSameOnOneAndTwoThreads) {
+  std::vector<Particles<2>> results;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Simulation<2> sim(stirred_box(0.1), with_a_fast_particle(make_particles<2>(stirred_box(0.1))));
+    for (int step = 0; step < 40; ++step) {
+      if (step == 25) sim.rebuild_neighbours_at_next_evaluation();
+      sim.step(2e-4);
+    }
+    results.push_back(sim.particles());
+  }
+  omp_set_num_threads(1);
+  ASSERT_EQ(results[0].owned, results[1].owned);
+  for (Index a = 0; a < results[0].owned; ++a) {
+    const auto s = static_cast<std::size_t>(a);
+    ASSERT_EQ(results[0].id[s], results[1].id[s]);
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_EQ(results[0].position[s][k], results[1].position[s][k]) << a;
+      ASSERT_EQ(results[0].velocity[s][k], results[1].velocity[s][k]) << a;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sphst
