@@ -2,7 +2,8 @@
 // from its candidates after every particle has moved by less than half the skin, it holds
 // exactly the brute-force pairs within the support, periodic images included; in a run it holds
 // them at every step, rebuilding when a particle is fast enough to need it and only then; runs
-// on 1 and 2 threads are bitwise the same; a skin of 0 rebuilds at every evaluation.
+// on 1 and 2 threads are bitwise the same; a skin of 0 rebuilds at every evaluation. The kernel
+// table (NeighbourList::tabulate) changes no bit of any rate.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -16,6 +17,7 @@
 #include "flow_test_support.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
+#include "run/stage_timers.hpp"
 #include "setup/make_particles.hpp"
 #include "setup/scene_domain.hpp"
 
@@ -200,6 +202,62 @@ TEST(VerletList, RunIsBitwiseTheSameOnOneAndTwoThreads) {
       ASSERT_EQ(results[0].position[s][k], results[1].position[s][k]) << a;
       ASSERT_EQ(results[0].velocity[s][k], results[1].velocity[s][k]) << a;
     }
+  }
+}
+
+template <class T>
+void expect_bitwise_equal(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i] == b[i]) << what << " differs at particle " << i;
+}
+
+// Every rate and interface field of an evaluation that reads W and grad W from the kernel table
+// is bitwise that of one that evaluates the kernel, for each surface-tension model with Morris
+// viscosity, continuity density, XSPH and the thermal energy switched on (every flow sweep),
+// on a moved state (after steps with list reuse). A table of another h is not used.
+TEST(KernelTable, EvaluationIsBitwiseTheSameWithAndWithoutTheTable) {
+  for (SurfaceTensionModel st : {SurfaceTensionModel::csf, SurfaceTensionModel::stress, SurfaceTensionModel::singularity_free}) {
+    SceneConfig scene = stirred_box(0.1);
+    scene.phases = {{"light", 1.0, 10.0, 0.01}, {"heavy", 2.0, 10.0, 0.02}};
+    scene.physics.viscosity = ViscosityModel::morris;
+    scene.physics.density = DensityForm::continuity;
+    scene.physics.xsph = 0.3;
+    scene.physics.thermal_energy = true;
+    scene.physics.surface_tension = {st, 1.0, false};
+    scene.interface.hdx_normal = scene.interface.hdx_curvature = scene.hdx;
+    Simulation<2> sim(scene, make_particles<2>(scene));
+    for (int step = 0; step < 5; ++step) sim.step(1e-4);
+    const FluidModel<2> model(scene);
+    Particles<2> p = sim.particles();
+    CellGrid<2> grid(make_domain<2>(scene), model.support());
+    for (auto& x : p.position) x = grid.domain().wrap(x);
+    ParticleReorderer<2>().apply(p, grid.build(std::span<const Vec<2>>(p.position)));
+    NeighbourList<2> list;
+    list.build(grid, p.position, p.owned);
+    Particles<2> plain_p = p, table_p = p;
+    Rates<2> plain, table;
+    model.allocate(plain_p, plain);
+    model.allocate(table_p, table);
+    StageTimers timers;
+    const Kernel<QuinticSpline, 2> kernel(scene.h());
+    list.tabulate(Kernel<QuinticSpline, 2>(1.01 * scene.h()));
+    EXPECT_FALSE(list.tabulated(kernel)) << "a table of another h";
+    model.evaluate(plain_p, list, plain, timers);
+    list.tabulate(kernel);
+    ASSERT_TRUE(list.tabulated(kernel));
+    model.evaluate(table_p, list, table, timers);
+    expect_bitwise_equal(plain_p.density, table_p.density, "density");
+    expect_bitwise_equal(plain.acceleration, table.acceleration, "acceleration");
+    expect_bitwise_equal(plain.density_rate, table.density_rate, "density rate");
+    expect_bitwise_equal(plain.xsph_velocity, table.xsph_velocity, "XSPH velocity");
+    expect_bitwise_equal(plain.energy_rate, table.energy_rate, "energy rate");
+    expect_bitwise_equal(plain.force_pressure, table.force_pressure, "p*");
+    expect_bitwise_equal(plain.interface.color_smoothed, table.interface.color_smoothed, "smoothed colour");
+    expect_bitwise_equal(plain.interface.normal, table.interface.normal, "normal");
+    expect_bitwise_equal(plain.interface.kappa, table.interface.kappa, "curvature");
+    Real largest = 0;
+    for (const Vec<2>& acc : table.acceleration) largest = std::max(largest, acc.norm());
+    EXPECT_GT(largest, 0);
   }
 }
 

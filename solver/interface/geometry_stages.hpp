@@ -57,11 +57,11 @@ void compute_smoothed_color(const Particles<K::dim>& p, const Neighbours& neighb
   constexpr int Dim = K::dim;
   require_support(neighbours, kernel);
   const std::span<const Real> c = stage_color(p, color);
-  gather<Dim>(
-      neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Real(0),
-      [&](Real& sum, Index, Index b, const Vec<Dim>&, Real r) {
+  gather(
+      neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Real(0),
+      [&](Real& sum, Index, Index b, const KernelPair<K>& k) {
         const auto sb = static_cast<std::size_t>(b);
-        sum += smoothed_color_term(g.volume[sb], c[sb], kernel.W(r));
+        sum += smoothed_color_term(g.volume[sb], c[sb], k.W());
       },
       [&](Index a, Real sum) { g.color_smoothed[static_cast<std::size_t>(a)] = sum; });
 }
@@ -72,11 +72,11 @@ void raw_gradient(const Particles<K::dim>& p, const Neighbours& neighbours, cons
                   std::span<const Real> volume, std::span<const Real> field, std::span<Vec<K::dim>> gradient) {
   constexpr int Dim = K::dim;
   require_support(neighbours, kernel);
-  gather<Dim>(
-      neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
-      [&](Vec<Dim>& sum, Index, Index b, const Vec<Dim>& r_ab, Real r) {
+  gather(
+      neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
+      [&](Vec<Dim>& sum, Index, Index b, const KernelPair<K>& k) {
         const auto sb = static_cast<std::size_t>(b);
-        sum += raw_gradient_term<Dim>(volume[sb], field[sb], kernel.grad(r_ab, r));
+        sum += raw_gradient_term<Dim>(volume[sb], field[sb], k.grad());
       },
       [&](Index a, const Vec<Dim>& sum) { gradient[static_cast<std::size_t>(a)] = sum; });
 }
@@ -98,13 +98,13 @@ void difference_gradient(const Particles<K::dim>& p, const Neighbours& neighbour
                          bool bonet_lok_corrected = false) {
   constexpr int Dim = K::dim;
   require_support(neighbours, kernel);
-  gather<Dim>(
-      neighbours, std::span<const Vec<Dim>>(p.position), p.owned, DifferenceGradientSum<Dim>{},
-      [&](DifferenceGradientSum<Dim>& sum, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
+  gather(
+      neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, DifferenceGradientSum<Dim>{},
+      [&](DifferenceGradientSum<Dim>& sum, Index a, Index b, const KernelPair<K>& k) {
         const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-        const Vec<Dim> grad_W = kernel.grad(r_ab, r);
+        const Vec<Dim> grad_W = k.grad();
         sum.gradient += difference_gradient_term<Dim>(volume[sb], field[sa], field[sb], grad_W);
-        if (bonet_lok_corrected) sum.moment += bonet_lok_inverse_term<Dim>(volume[sb], grad_W, r_ab);
+        if (bonet_lok_corrected) sum.moment += bonet_lok_inverse_term<Dim>(volume[sb], grad_W, k.r_ab);
       },
       [&](Index a, const DifferenceGradientSum<Dim>& sum) {
         gradient[static_cast<std::size_t>(a)] =
@@ -149,12 +149,12 @@ void compute_curvature(const Particles<K::dim>& p, const Neighbours& neighbours,
                        InterfaceFields<K::dim>& g) {
   constexpr int Dim = K::dim;
   require_support(neighbours, kernel);
-  gather<Dim>(
-      neighbours, std::span<const Vec<Dim>>(p.position), p.owned, typename Form::Sum{},
-      [&](typename Form::Sum& sum, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
+  gather(
+      neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, typename Form::Sum{},
+      [&](typename Form::Sum& sum, Index a, Index b, const KernelPair<K>& k) {
         const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
         Form::add(sum, CurvaturePair<Dim>{g.volume[sb], g.unit_normal[sa], g.unit_normal[sb], Real(g.reliable[sb]),
-                                          r_ab, kernel.grad(r_ab, r), kernel.W(r)});
+                                          k.r_ab, k.grad(), k.W()});
       },
       [&](Index a, const typename Form::Sum& sum) {
         const auto sa = static_cast<std::size_t>(a);

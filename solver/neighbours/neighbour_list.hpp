@@ -21,6 +21,11 @@
 // cannot learn), and the square root is taken once per pair here instead of in every sweep.
 // Each thread fills its own block of the query particles; the buffers keep their size from
 // build to build, so a warm build or refresh allocates nothing.
+//
+// Kernel table: tabulate(kernel) stores W(r) and F(r) = W'(r)/r of one kernel at every pair
+// (16 bytes a pair), so that the sweeps with that kernel read them instead of evaluating it in
+// every sweep (for_each_kernel_pair, interface/gather.hpp): bitwise the values they would
+// compute. A build or refresh clears it.
 #include <omp.h>
 
 #include <algorithm>
@@ -29,6 +34,8 @@
 #include <cstdint>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
+#include <typeindex>
 #include <vector>
 
 #include "core/types.hpp"
@@ -71,6 +78,7 @@ class NeighbourList {
     if (!keeps_candidates())
       throw std::logic_error("NeighbourList::refresh: the list was built without a skin (rebuild it instead)");
     const Real s2 = support_ * support_;
+    tabulated_ = false;
 #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < blocks_.size(); ++t) {
       Block& block = blocks_[t];
@@ -94,16 +102,55 @@ class NeighbourList {
     }
   }
 
+  // W and F = W'(r)/r of the tabulated kernel at one pair.
+  struct KernelValues {
+    Real W, F;
+  };
+
   // Calls fn(b, r_ab, r) for every neighbour b of query particle a (a itself included, r = 0,
   // when it is one of the grid's), in CellGrid::for_each_neighbour's order at the last build
-  // and with its r_ab, bitwise.
+  // and with its r_ab, bitwise; fn(b, r_ab, r, values) when fn takes the pair's KernelValues
+  // too (requires a table: tabulated()).
   template <class Fn>
   void for_each_pair(Index a, Fn&& fn) const {
+    const auto i = static_cast<std::size_t>(a - first_);
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
-    for (const Pair& q : pairs_of_[static_cast<std::size_t>(a - first_)]) {
-      const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
-      fn(static_cast<Index>(q.b), r_ab, q.r);
+    const std::span<const Pair> pairs = pairs_of_[i];
+    if constexpr (std::is_invocable_v<Fn&, Index, const Vec<Dim>&, Real, const KernelValues&>) {
+      const KernelValues* values = values_of_[i];
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const Pair& q = pairs[k];
+        fn(static_cast<Index>(q.b), Vec<Dim>((xa - positions_[q.b]) + shift_[q.image]), q.r, values[k]);
+      }
+    } else {
+      for (const Pair& q : pairs) fn(static_cast<Index>(q.b), Vec<Dim>((xa - positions_[q.b]) + shift_[q.image]), q.r);
     }
+  }
+
+  // Stores W and F of `kernel` at every pair's r (see the header comment).
+  template <class K>
+  void tabulate(const K& kernel) {
+    values_of_.resize(pairs_of_.size());
+#pragma omp parallel for schedule(static)
+    for (std::size_t t = 0; t < blocks_.size(); ++t) {
+      Block& block = blocks_[t];
+      if (block.values.size() < block.count) block.values.resize(block.pairs.size());
+      for (std::size_t k = 0; k < block.count; ++k) {
+        const Real r = block.pairs[k].r;
+        block.values[k] = KernelValues{kernel.W(r), kernel.F(r)};
+      }
+      for (Index a = block.begin; a < block.end; ++a)
+        values_of_[static_cast<std::size_t>(a - first_)] = block.values.data() + block.start[static_cast<std::size_t>(a - block.begin)];
+    }
+    table_shape_ = typeid(typename K::shape_type);
+    table_h_ = kernel.h();
+    tabulated_ = true;
+  }
+
+  // True when the table holds `kernel`'s values (its shape and h).
+  template <class K>
+  bool tabulated(const K& kernel) const {
+    return tabulated_ && table_shape_ == std::type_index(typeid(typename K::shape_type)) && table_h_ == kernel.h();
   }
 
   Real support() const { return support_; }
@@ -124,9 +171,10 @@ class NeighbourList {
   }
   // The bytes the list holds (its buffers' capacity), for the memory report.
   std::size_t bytes() const {
-    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>);
+    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>) + values_of_.capacity() * sizeof(KernelValues*);
     for (const Block& block : blocks_)
       n += block.pairs.capacity() * sizeof(Pair) + block.candidates.capacity() * sizeof(Candidate) +
+           block.values.capacity() * sizeof(KernelValues) +
            (block.start.capacity() + block.candidate_start.capacity()) * sizeof(std::size_t);
     return n;
   }
@@ -150,6 +198,7 @@ class NeighbourList {
     std::vector<std::size_t> start;  // a's pairs are pairs[start[a - begin] ..]
     std::vector<Candidate> candidates;
     std::vector<std::size_t> candidate_start;
+    std::vector<KernelValues> values;  // values[k]: the kernel table at pairs[k]
   };
 
   // The image code of a stencil cell's shift s: digit k is 0, 1 or 2 for s_k = 0, +L_k, -L_k.
@@ -171,6 +220,7 @@ class NeighbourList {
     if (support_ > reach_) throw std::invalid_argument("NeighbourList: the pair support exceeds the grid's cell reach");
     positions_ = positions;
     first_ = first;
+    tabulated_ = false;
     for (int image = 0; image < images; ++image)
       for (int k = 0, code = image; k < Dim; ++k, code /= 3) {
         const Real L = grid.domain().length(k);
@@ -256,6 +306,10 @@ class NeighbourList {
   std::array<Vec<Dim>, images> shift_{};
   std::vector<Block> blocks_;
   std::vector<std::span<const Pair>> pairs_of_;
+  std::vector<const KernelValues*> values_of_;
+  bool tabulated_ = false;
+  std::type_index table_shape_ = typeid(void);
+  Real table_h_ = 0;
 };
 
 }  // namespace sphst

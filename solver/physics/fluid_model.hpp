@@ -59,6 +59,7 @@ class FluidModel {
   const PhysicsConfig& physics() const { return scene_.physics; }
   const EquationOfState& eos() const { return eos_; }
   Real h() const { return h_; }
+  KernelType kernel() const { return kernel_; }
   Real support() const { return support_; }
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }

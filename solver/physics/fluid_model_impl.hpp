@@ -8,6 +8,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "interface/gather.hpp"
 #include "kernels/kernel.hpp"
 #include "physics/fluid_model.hpp"
 #include "physics/pair_terms.hpp"
@@ -35,6 +36,7 @@ struct ForceInputs {
 template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, int Dim>
 void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
   const Particles<Dim>& p = in.p;
+  const std::span<const Vec<Dim>> positions(p.position);
   const Real eta2 = 0.01 * in.h * in.h;
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
@@ -44,10 +46,11 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
     Vec<Dim> acc = Vec<Dim>::Zero();
     Real drho = 0;
-    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
+    for_each_kernel_pair(neighbours, positions, kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
-      const Vec<Dim> grad_W = kernel.grad(r_ab, r);
+      const Vec<Dim>& r_ab = k.r_ab;
+      const Vec<Dim> grad_W = k.grad();
       const Real m_b = p.mass[sb], rho_b = p.density[sb];
       if constexpr (P == PressureForm::symmetric)
         acc += symmetric_pressure_term<Dim>(m_b, p_a, in.pressure[sb], rho_a, rho_b, grad_W);
@@ -77,11 +80,11 @@ void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& nei
   for_each_owned_particle(p.owned, [&](Index a) {
     const Real m_a = p.mass[static_cast<std::size_t>(a)];
     Real rho = 0;
-    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
+    for_each_kernel_pair(neighbours, std::span<const Vec<Dim>>(p.position), kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       if constexpr (Volume == ParticleVolume::mass_over_density)
-        rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], kernel.W(r));
+        rho += density_summation_term(p.mass[static_cast<std::size_t>(b)], k.W());
       else
-        rho += number_density_summation_term(m_a, kernel.W(r));
+        rho += number_density_summation_term(m_a, k.W());
     });
     p.density[static_cast<std::size_t>(a)] = rho;
   });
@@ -92,9 +95,9 @@ void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, cons
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> dv = Vec<Dim>::Zero();
-    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>&, Real r) {
+    for_each_kernel_pair(neighbours, std::span<const Vec<Dim>>(p.position), kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       const auto sb = static_cast<std::size_t>(b);
-      dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb], kernel.W(r));
+      dv += xsph_term<Dim>(eps, p.mass[sb], p.velocity[sb] - p.velocity[sa], p.density[sa], p.density[sb], k.W());
     });
     out.xsph_velocity[sa] = dv;
   });
@@ -105,11 +108,11 @@ void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighb
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Real du = 0;
-    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
+    for_each_kernel_pair(neighbours, std::span<const Vec<Dim>>(p.position), kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       du += thermal_energy_term<Dim>(p.mass[sb], p.pressure[sa], p.pressure[sb], p.density[sa], p.density[sb],
-                                     p.velocity[sa] - p.velocity[sb], kernel.grad(r_ab, r));
+                                     p.velocity[sa] - p.velocity[sb], k.grad());
     });
     out.energy_rate[sa] = du;
   });
@@ -125,12 +128,12 @@ void shifting_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, 
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> grad_C = Vec<Dim>::Zero(), n = Vec<Dim>::Zero();
-    neighbours.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
+    for_each_kernel_pair(neighbours, std::span<const Vec<Dim>>(p.position), kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       if (b == a) return;
       const auto sb = static_cast<std::size_t>(b);
       const Real V_b = p.mass[sb] / p.density[sb];
-      const Vec<Dim> grad_W = kernel.grad(r_ab, r);
-      grad_C += shifting_gradient_term<Dim>(V_b, kernel.W(r), W_dx, grad_W);
+      const Vec<Dim> grad_W = k.grad();
+      grad_C += shifting_gradient_term<Dim>(V_b, k.W(), W_dx, grad_W);
       if (p.phase[sb] != p.phase[sa]) n += V_b * grad_W;
     });
     const Real n_norm = n.norm();

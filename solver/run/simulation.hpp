@@ -13,6 +13,7 @@
 #include <limits>
 #include <vector>
 
+#include "kernels/kernel.hpp"
 #include "neighbours/cell_grid.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
@@ -103,6 +104,11 @@ class Simulation {
         if (particles_.walls > 0) wall_neighbours_.refresh();
       });
     }
+    // W and F of the flow kernel at every pair, once: the sweeps with that kernel (and the
+    // interface stages when their h is the flow's) read them.
+    timers_.time("kernel_table", [&] {
+      with_kernel<Dim>(model_.kernel(), model_.h(), [&](const auto& kernel) { neighbours_.tabulate(kernel); });
+    });
     model_.evaluate(particles_, neighbours_, rates_, timers_, particles_.walls > 0 ? &wall_neighbours_ : nullptr);
   }
 

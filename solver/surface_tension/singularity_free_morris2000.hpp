@@ -34,11 +34,11 @@ void add_singularity_free_acceleration(const SurfaceTensionInputs<Dim>& in, std:
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
-    gather<Dim>(
-        in.neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
-        [&](Vec<Dim>& grad_kappa, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
+    gather(
+        in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
+        [&](Vec<Dim>& grad_kappa, Index a, Index b, const auto& k) {
           const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-          grad_kappa += difference_gradient_term<Dim>(g.volume[sb], g.kappa[sa], g.kappa[sb], kernel.grad(r_ab, r));
+          grad_kappa += difference_gradient_term<Dim>(g.volume[sb], g.kappa[sa], g.kappa[sb], k.grad());
         },
         [&](Index a, const Vec<Dim>& grad_kappa) {
           const auto s = static_cast<std::size_t>(a);

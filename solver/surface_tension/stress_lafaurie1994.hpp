@@ -27,13 +27,12 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<
     return capillary_stress<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset);
   };
   with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
-    gather<Dim>(
-        in.neighbours, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
-        [&](Vec<Dim>& sum, Index a, Index b, const Vec<Dim>& r_ab, Real r) {
+    gather(
+        in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
+        [&](Vec<Dim>& sum, Index a, Index b, const auto& k) {
           if (a == b) return;
           const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-          sum += stress_term<Dim>(in.sigma, p.mass[sb], stress(sa), stress(sb), p.density[sa], p.density[sb],
-                                  kernel.grad(r_ab, r));
+          sum += stress_term<Dim>(in.sigma, p.mass[sb], stress(sa), stress(sb), p.density[sa], p.density[sb], k.grad());
         },
         [&](Index a, const Vec<Dim>& sum) { acceleration[static_cast<std::size_t>(a)] += sum; });
   });
