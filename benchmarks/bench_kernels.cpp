@@ -73,5 +73,3 @@ BENCHMARK(BM_KernelGradient<3>)->ArgsProduct({kernel_indices});
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();

@@ -96,5 +96,3 @@ BENCHMARK(BM_NeighbourSweep<3>)->Args({40, 1})->Args({40, 2})->UseRealTime()->Un
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();

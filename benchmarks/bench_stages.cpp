@@ -145,5 +145,3 @@ BENCHMARK(BM_PairStream<3>)->ArgsProduct({{0, 1}, {1, 2}})->UseRealTime()->Unit(
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();

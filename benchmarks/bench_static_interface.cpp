@@ -61,5 +61,3 @@ BENCHMARK(BM_Scaling)
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();

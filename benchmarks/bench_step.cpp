@@ -42,5 +42,3 @@ BENCHMARK(BM_Step)
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();
