@@ -4,6 +4,8 @@
 // Benchmark's own "library_build_type" there describes how the library was compiled, not sphst.
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
+
 #include "core/types.hpp"
 #include "sphst/build_info.hpp"
 
@@ -15,7 +17,8 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("sphst_real", sphst::real_name());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
+  // Unlike BENCHMARK_MAIN, a filter that matches no benchmark fails (the smoke tests rely on it).
+  const std::size_t matched = benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return matched > 0 ? 0 : 1;
 }
