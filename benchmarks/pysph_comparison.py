@@ -119,6 +119,7 @@ def main():
     host = machine()
     context, steps, sphst_seconds = sphst_run(args.build, args.min_time, env)
     pysph_options, pysph_particles, pysph_with_ghosts, pysph_seconds = pysph_run(steps, env)
+    host["load_avg_after"] = os.getloadavg()  # the runs load 2 cores: more is other work
     sphst_rate = PARTICLES * steps / sphst_seconds
     pysph_rate = pysph_particles * steps / pysph_seconds
     result = {
