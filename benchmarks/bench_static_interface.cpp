@@ -64,5 +64,3 @@ BENCHMARK(BM_Scaling)
 
 }  // namespace
 }  // namespace sphst
-
-BENCHMARK_MAIN();
