@@ -14,6 +14,7 @@ set(SPHST_BENCH_SMOKE_bench_neighbours "/1/")
 set(SPHST_BENCH_SMOKE_bench_stages "BM_Stage<2>/2/0/1/0/")  # every instance first runs 100 steps
 set(SPHST_BENCH_SMOKE_bench_static_interface "BM_TargetStep/[01]/1/")
 set(SPHST_BENCH_SMOKE_bench_step "/1/")
+set(SPHST_BENCH_SMOKE_bench_sphere_3d "BM_StaticSphere/0/1/1/")  # 27 000 particles: CSF, reused list, 1 thread
 
 foreach(source ${SPHST_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)

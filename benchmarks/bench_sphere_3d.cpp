@@ -57,4 +57,3 @@ BENCHMARK(BM_StaticSphere)
 }  // namespace
 }  // namespace sphst
 
-BENCHMARK_MAIN();

@@ -6,7 +6,7 @@
 
 sphst: the speed issue's reference scene as `bench_static_interface --benchmark_filter=TargetStep`
 measures it (benchmarks/target_scene.hpp: cubic spline, hdx 1.5, CSF, difference normals, Morris'
-corrected curvature, fixed dt 1.649e-4), its instance BM_TargetStep/0/2 (cubic, 2 threads) from the
+corrected curvature, fixed dt 1.649e-4), its instance BM_TargetStep/0/2/1 (cubic, 2 threads, default skin) from the
 build folder --build. Google Benchmark chooses the number of steps for --min-time and times them from
 the initial state (scene set-up and one warm step excluded).
 PySPH: its static-interface example pysph.examples.surface_tension.interface_instability (50 x 100
@@ -37,7 +37,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 THREADS = 2
 DT = 1.649e-4  # sphst's fixed dt of the target scene; PySPH's example computes 1.64903e-4
 PARTICLES = 5000
-SPHST_BENCHMARK = "BM_TargetStep/0/2/"  # kernel 0 = cubic, 2 threads
+SPHST_BENCHMARK = "BM_TargetStep/0/2/1/"  # kernel 0 = cubic, 2 threads, the default skin (Verlet list reused)
 PYSPH_EXAMPLE = "pysph.examples.surface_tension.interface_instability"
 PYSPH_SCHEME = "morris"
 PYSPH_OPTIONS = ["--openmp", "--scheme", PYSPH_SCHEME, "--kernel", "CubicSpline", "--timestep", repr(DT),
