@@ -57,7 +57,8 @@ DIFFERENCES = [
     "periodic boundaries: sphst's cell grid finds the periodic images of its 5000 particles; PySPH's "
     "DomainManager (n_layers 6) copies them into ghost particles, and its density, colour, normal and curvature "
     "groups (real=False) are evaluated on the ghosts too (pysph.particles_with_ghosts in all)",
-    "neighbours: sphst bins, reorders the particles by cell and builds one neighbour list per step; PySPH's "
+    "neighbours: sphst keeps one Verlet list (skin 0.1 of the support), refreshed every step and rebuilt with "
+    "the cell sort only when a particle has moved half the skin, with the flow kernel tabulated per pair; PySPH's "
     "linked-list NNPS (no neighbour cache, the default) bins once per evaluation and searches the cells anew "
     "in each of its five equation groups",
     "curvature sweep: sphst visits the pairs of the particles with reliable normals only; PySPH every particle's",
