@@ -377,6 +377,30 @@ TEST(SurfaceTension, CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce) {
   }
 }
 
+// The stress applied to a vector (capillary_stress_times, what the stress sweep uses) is the
+// matrix of R 4.21-4.22 times it, to round-off (a few units of 1e-16 relative), for reliable
+// and unreliable normals, with and without the stabilising offset, 2D and 3D.
+template <int Dim>
+void check_stress_times_vector(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<Real> u(-1, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vec<Dim> n, g;
+    for (int k = 0; k < Dim; ++k) n[k] = u(rng), g[k] = u(rng);
+    n.normalize();
+    const Real delta = 10 * std::abs(u(rng)), offset = trial % 2 ? 12 * std::abs(u(rng)) : 0;
+    const bool reliable = trial % 3 != 0;
+    const Vec<Dim> expected = capillary_stress<Dim>(delta, n, reliable, offset) * g;
+    const Vec<Dim> got = capillary_stress_times<Dim>(delta, n, reliable, offset, g);
+    ASSERT_LE((got - expected).norm(), 8 * eps * (delta + offset) * g.norm()) << "trial " << trial;
+  }
+}
+
+TEST(SurfaceTension, StressTimesAVectorIsTheStressMatrixTimesIt) {
+  check_stress_times_vector<2>(3);
+  check_stress_times_vector<3>(4);
+}
+
 TEST(SurfaceTension, CapillaryTimeStepOfSection5) {
   // dx = 0.01, hdx 1.5, rho 1, sigma 1: 0.25 sqrt(h^3 / (2 pi)) = 1.8e-4 (FORMULATION.md §5).
   EXPECT_NEAR(capillary_time_step_limit(0.015, 1.0, 1.0), 1.8e-4, 0.05e-4);

@@ -7,7 +7,7 @@
 // than streamed from the list: the sweeps read half the bytes.
 //
 // Verlet list with a skin: when the grid was built for a reach larger than the pair support
-// (support + skin), build() keeps every candidate within the reach (b and its image, 8 bytes)
+// (support + skin), build() keeps every candidate within the reach (b and its image, 4 bytes)
 // and refresh() lists, from the candidates alone, the pairs within the support at the current
 // positions. The candidates stay valid while no particle has moved by half the skin since the
 // build (two particles approaching each other close the gap by at most the skin): the caller
@@ -90,9 +90,10 @@ class NeighbourList {
         Pair* out = block.pairs.data() + count;  // room for every candidate since the build
         for (std::size_t c = block.candidate_start[i]; c < block.candidate_start[i + 1]; ++c) {
           const Candidate q = block.candidates[c];
-          const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
+          const std::uint32_t b = q.b(), image = q.image();
+          const Vec<Dim> r_ab = (xa - positions_[b]) + shift_[image];
           const Real r2 = r_ab.squaredNorm();
-          *out = Pair{r2, q.b, q.image};
+          *out = Pair{r2, b, image};
           out += r2 < s2;
         }
         count = finish_pairs(block.pairs, count, static_cast<std::size_t>(out - block.pairs.data()));
@@ -134,7 +135,7 @@ class NeighbourList {
 #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < blocks_.size(); ++t) {
       Block& block = blocks_[t];
-      if (block.values.size() < block.count) block.values.resize(block.pairs.size());
+      if (block.values.size() < block.count) block.values.resize(block.count + block.count / 8);  // room to vary
       for (std::size_t k = 0; k < block.count; ++k) {
         const Real r = block.pairs[k].r;
         block.values[k] = KernelValues{kernel.W(r), kernel.F(r)};
@@ -187,8 +188,12 @@ class NeighbourList {
     std::uint32_t b;      // the neighbour's index
     std::uint32_t image;  // its stencil cell's periodic shift: shift_[image]
   };
+  // A candidate: b in the low 27 bits, its image in the high 5 (27 images < 32).
   struct Candidate {
-    std::uint32_t b, image;
+    static constexpr std::uint32_t b_bits = 27, b_mask = (1u << b_bits) - 1;
+    std::uint32_t code;
+    std::uint32_t b() const { return code & b_mask; }
+    std::uint32_t image() const { return code >> b_bits; }
   };
 
   struct alignas(64) Block {  // one per thread, on its own cache lines
@@ -213,8 +218,8 @@ class NeighbourList {
   template <class Stencils>
   void build_lists(const CellGrid<Dim>& grid, std::span<const Vec<Dim>> positions, Index first, Index count,
                    Real support, Stencils&& stencils) {
-    if (positions.size() > UINT32_MAX)
-      throw std::length_error("NeighbourList: more than 2^32 - 1 particles in one list (split the domain)");
+    if (positions.size() > Candidate::b_mask)
+      throw std::length_error("NeighbourList: more than 2^27 - 1 particles in one list (split the domain)");
     reach_ = grid.support();
     support_ = support > 0 ? support : reach_;
     if (support_ > reach_) throw std::invalid_argument("NeighbourList: the pair support exceeds the grid's cell reach");
@@ -242,7 +247,7 @@ class NeighbourList {
         for (Index a = block.begin; a < block.end; ++a) {
           block.candidate_start[static_cast<std::size_t>(a - block.begin)] = n;
           n = append_within(a, reach_, block.candidates, n, stencils, [](Real, std::uint32_t b, std::uint32_t image) {
-            return Candidate{b, image};
+            return Candidate{b | image << Candidate::b_bits};
           });
         }
         block.candidate_start.back() = n;

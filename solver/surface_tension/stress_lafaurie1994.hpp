@@ -23,8 +23,8 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<
   Real offset = 0;  // max delta_s over the particles (a fixed-order reduction)
   if (in.scene.physics.surface_tension.stabilised)
     for (Index a = 0; a < p.owned; ++a) offset = std::max(offset, g.normal_magnitude[static_cast<std::size_t>(a)]);
-  auto stress = [&](std::size_t s) {
-    return capillary_stress<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset);
+  auto stress_times = [&](std::size_t s, const Vec<Dim>& grad_W) {  // S_s grad_W
+    return capillary_stress_times<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset, grad_W);
   };
   with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
     gather(
@@ -32,7 +32,9 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<
         [&](Vec<Dim>& sum, Index a, Index b, const auto& k) {
           if (a == b) return;
           const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-          sum += stress_term<Dim>(in.sigma, p.mass[sb], stress(sa), stress(sb), p.density[sa], p.density[sb], k.grad());
+          const Vec<Dim> grad_W = k.grad();
+          sum += stress_term<Dim>(in.sigma, p.mass[sb], stress_times(sa, grad_W), stress_times(sb, grad_W), p.density[sa],
+                                  p.density[sb]);
         },
         [&](Index a, const Vec<Dim>& sum) { acceleration[static_cast<std::size_t>(a)] += sum; });
   });

@@ -22,12 +22,20 @@ Mat<Dim> capillary_stress(Real delta, const Vec<Dim>& unit_normal, bool reliable
   return S - offset * Mat<Dim>::Identity();
 }
 
-// Momentum-conserving stress acceleration, Lafaurie et al. 1994 / Morris 2000 (R 4.20):
-// sigma m_b (S_a + S_b)/(rho_a rho_b) . grad_a W_ab, antisymmetric in the pair.
+// The capillary stress applied to a vector g without forming it (R 4.21-4.22):
+// S g = delta_s (g - n^ (n^ . g)) where the normal is reliable, minus offset g.
 template <int Dim>
-Vec<Dim> stress_term(Real sigma, Real m_b, const Mat<Dim>& S_a, const Mat<Dim>& S_b, Real rho_a, Real rho_b,
-                     const Vec<Dim>& grad_W) {
-  return (sigma * m_b / (rho_a * rho_b)) * ((S_a + S_b) * grad_W);
+Vec<Dim> capillary_stress_times(Real delta, const Vec<Dim>& unit_normal, bool reliable, Real offset, const Vec<Dim>& g) {
+  const Vec<Dim> Sg = reliable ? Vec<Dim>(delta * (g - unit_normal * unit_normal.dot(g))) : Vec<Dim>::Zero();
+  return Sg - offset * g;
+}
+
+// Momentum-conserving stress acceleration, Lafaurie et al. 1994 / Morris 2000 (R 4.20):
+// sigma m_b (S_a + S_b)/(rho_a rho_b) . grad_a W_ab, antisymmetric in the pair, from
+// S_a grad_a W_ab and S_b grad_a W_ab (capillary_stress_times).
+template <int Dim>
+Vec<Dim> stress_term(Real sigma, Real m_b, const Vec<Dim>& S_a_grad_W, const Vec<Dim>& S_b_grad_W, Real rho_a, Real rho_b) {
+  return (sigma * m_b / (rho_a * rho_b)) * (S_a_grad_W + S_b_grad_W);
 }
 
 // Singularity-free pressure, Morris 2000 (R 4.24): p* = p - sigma kappa c.
