@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# -fno-math-errno lets sqrt vectorise (see shared/STYLE.md); no -ffast-math: results must be
+# -fno-math-errno lets sqrt vectorise (without it a sqrt may set errno, which blocks vectorising); no -ffast-math: results must be
 # reproducible and IEEE (NaN detection must work).
 add_compile_options(-Wall -Wextra -Wpedantic -fno-math-errno)
 

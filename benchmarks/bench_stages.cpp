@@ -1,5 +1,5 @@
 // Each stage of one force evaluation of the static flat interface with surface tension
-// (FORMULATION.md §6.1; the speed issue's target configuration: summation density, difference
+// (docs/formulation.md §6.1; the speed issue's target configuration: summation density, difference
 // normals, Morris' corrected curvature, symmetric pressure, inviscid), on the state after 100
 // steps: grid build + reorder, neighbour-list build, density, smoothed colour, difference normal,
 // curvature, pressure force and each surface-tension model's acceleration. 2D: the 5000-particle

@@ -1,4 +1,4 @@
-// Whole-step cost of the static flat interface with surface tension (FORMULATION.md §6.1; the
+// Whole-step cost of the static flat interface with surface tension (docs/formulation.md §6.1; the
 // speed issue's target configuration): CSF, summation density, difference normals, Morris'
 // corrected curvature, output off, the peer's fixed dt 1.649e-4, cubic or quintic at hdx 1.5,
 // 1 and 2 threads; and the same across N (1e4 to 1e6 particles: an even number nx of particles

@@ -1,4 +1,4 @@
-// Cost of one time step of the static flat interface scene (FORMULATION.md §6.1, 5000
+// Cost of one time step of the static flat interface scene (docs/formulation.md §6.1, 5000
 // particles, quintic hdx 1.5) with each flow term switched on or off, at 1 and 2 threads:
 // a term that is off costs nothing. items_per_second = particle-steps per second.
 // Run: ./build/benchmarks/bench_step

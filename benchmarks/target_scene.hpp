@@ -1,5 +1,5 @@
 #pragma once
-// The speed issue's target scene for the benchmarks: the static flat interface (FORMULATION.md
+// The speed issue's target scene for the benchmarks: the static flat interface (docs/formulation.md
 // §6.1, scenes/static_flat_interface.toml) with a kernel, a surface-tension model (sigma = 1) and
 // dx; in 3D the same band in a periodic 0.4 x 1 x 0.4 box.
 #include <cstdio>

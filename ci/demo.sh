@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the default scene (the static flat interface, FORMULATION.md §6.1),
+# Sets up, builds and runs the default scene (the static flat interface, docs/formulation.md §6.1),
 # then plots its kinetic energy. Output: out/static_flat_interface/.
 set -euo pipefail
 cd "$(dirname "$0")/.."

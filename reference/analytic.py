@@ -1,7 +1,7 @@
 """Analytic reference solutions for the sphst surface-tension benchmarks.
 
 Every function states the source of its formula. Formulas and test cases are those of
-../shared/physics/FORMULATION.md (sections 6 and 7); "Lamb" is H. Lamb, Hydrodynamics,
+docs/formulation.md (sections 6 and 7); "Lamb" is H. Lamb, Hydrodynamics,
 6th ed., Cambridge University Press, 1932. SI-consistent units are assumed throughout;
 angular frequencies are in rad per unit time and damping rates are amplitude rates
 (amplitude ~ exp(-gamma t)).
@@ -18,7 +18,7 @@ from scipy.special import erfc, wofz
 def laplace_pressure_jump(sigma, radius, dim):
     """Young-Laplace jump p_inside - p_outside of a circular rod (dim=2) or sphere (dim=3).
 
-    sigma / R in 2D, 2 sigma / R in 3D (FORMULATION.md §7; Brackbill et al. 1992 use the
+    sigma / R in 2D, 2 sigma / R in 3D (docs/formulation.md §7; Brackbill et al. 1992 use the
     2D value for their static cylinder).
     """
     if dim not in (2, 3):
@@ -31,7 +31,7 @@ def drop_oscillation_omega_2d(n, sigma, rho_in, rho_out, radius):
 
     omega^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3) for planar modes cos(n theta):
     Rayleigh's liquid-cylinder result (Lamb 1932) with the outer fluid's inertia added, as
-    in FORMULATION.md §7.
+    in docs/formulation.md §7.
     """
     return math.sqrt(n * (n * n - 1) * sigma / ((rho_in + rho_out) * radius**3))
 
@@ -54,7 +54,7 @@ def drop_oscillation_omega_3d(n, sigma, rho_in, rho_out, radius):
 def drop_damping_rate_2d_irrotational(n, nu, radius):
     """Estimated amplitude damping rate 2 n^2 nu / R^2 of mode n of a 2D drop.
 
-    An estimate, as FORMULATION.md §6.5 says: the viscous dissipation of the inviscid
+    An estimate, as docs/formulation.md §6.5 says: the viscous dissipation of the inviscid
     (irrotational) mode, for two fluids of equal density and equal kinematic viscosity nu
     inside and outside. Inside dissipates at 2 n (n-1) nu / R^2, outside at
     2 n (n+1) nu / R^2; equal densities give the two equal kinetic energies, hence the mean.
@@ -78,7 +78,7 @@ def capillary_wave_omega(k, sigma, rho_upper, rho_lower, g=0.0,
                          depth_upper=math.inf, depth_lower=math.inf):
     """Inviscid angular frequency of a capillary-gravity wave of wavenumber k on a flat interface.
 
-    Two semi-infinite fluids (Lamb 1932; FORMULATION.md §7):
+    Two semi-infinite fluids (Lamb 1932; docs/formulation.md §7):
         omega^2 = (sigma k^3 + g k (rho_lower - rho_upper)) / (rho_lower + rho_upper).
     Fluid layers of finite depth between rigid lids (standard potential-flow result, as in
     Lamb 1932) replace each density by rho coth(k depth):

@@ -25,12 +25,12 @@ ROUND_OFF = 1e-13
 
 class LaplacePressureJump(unittest.TestCase):
     def test_published_and_formulation_numbers(self):
-        # FORMULATION.md §6.3: rod R = 0.25, sigma = 1 gives 4.
+        # docs/formulation.md §6.3: rod R = 0.25, sigma = 1 gives 4.
         self.assertAlmostEqual(an.laplace_pressure_jump(1.0, 0.25, 2), 4.0, delta=ROUND_OFF)
-        # Brackbill et al. 1992 cylinder as quoted in FORMULATION.md §7: R = 2, sigma = 23.61,
+        # Brackbill et al. 1992 cylinder as quoted in docs/formulation.md §7: R = 2, sigma = 23.61,
         # Delta p = 11.805 (an exact decimal of sigma / R).
         self.assertAlmostEqual(an.laplace_pressure_jump(23.61, 2.0, 2), 11.805, delta=ROUND_OFF)
-        # FORMULATION.md §6.4: square drop relaxes to R = 0.3 / sqrt(pi), Delta p = 5.908
+        # docs/formulation.md §6.4: square drop relaxes to R = 0.3 / sqrt(pi), Delta p = 5.908
         # (given to 4 digits, so 5e-4).
         self.assertAlmostEqual(an.laplace_pressure_jump(1.0, 0.3 / math.sqrt(math.pi), 2),
                                5.908, delta=5e-4)
@@ -45,7 +45,7 @@ class LaplacePressureJump(unittest.TestCase):
 
 class DropOscillation(unittest.TestCase):
     def test_formulation_section_7_mode_2(self):
-        # FORMULATION.md §7 gives omega = 19.365 and T = 0.3245 (rounded to the last digit
+        # docs/formulation.md §7 gives omega = 19.365 and T = 0.3245 (rounded to the last digit
         # shown, so half a unit of it).
         omega = an.drop_oscillation_omega_2d(2, 1.0, 1.0, 1.0, 0.2)
         period = an.drop_oscillation_period_2d(2, 1.0, 1.0, 1.0, 0.2)
@@ -66,7 +66,7 @@ class DropOscillation(unittest.TestCase):
         self.assertAlmostEqual(omega**2 / (40.0 * 2.0 / (3.0 * 0.125)), 1.0, delta=ROUND_OFF)
 
     def test_damping_rates(self):
-        # FORMULATION.md §6.5: mu = 0.05 (rho = 1), R = 0.2, mode 2 gives 10 per unit time.
+        # docs/formulation.md §6.5: mu = 0.05 (rho = 1), R = 0.2, mode 2 gives 10 per unit time.
         self.assertAlmostEqual(an.drop_damping_rate_2d_irrotational(2, 0.05, 0.2), 10.0,
                                delta=ROUND_OFF)
         # Lamb's 3D rate for n = 2 is 5 nu / R^2.
@@ -83,7 +83,7 @@ class CapillaryWaveDispersion(unittest.TestCase):
                                9.81 * k, delta=ROUND_OFF)
 
     def test_heavy_fluid_on_top_is_unstable(self):
-        # Rayleigh-Taylor (FORMULATION.md §7): below the capillary cut-off k^2 < g A (rho1 +
+        # Rayleigh-Taylor (docs/formulation.md §7): below the capillary cut-off k^2 < g A (rho1 +
         # rho2) / sigma there is no oscillation.
         self.assertTrue(math.isnan(an.capillary_wave_omega(1.0, 0.01, 2.0, 1.0, g=9.81)))
 
@@ -294,7 +294,7 @@ class TaylorGreen(unittest.TestCase):
 
 class MorrisTestDefinitions(unittest.TestCase):
     def test_expected_values_match_the_functions(self):
-        # The file's analytic values are quoted to the digits of FORMULATION.md: half a unit
+        # The file's analytic values are quoted to the digits of docs/formulation.md: half a unit
         # of the last digit given.
         path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data",
                             "morris2000_test_definitions.toml")

@@ -18,7 +18,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import analytic as an  # noqa: E402
 import viscous_rod as vr  # noqa: E402
 
-# The oscillating-rod benchmark (FORMULATION.md §6.5 via analytic.py): n = 2, R = 0.2.
+# The oscillating-rod benchmark (docs/formulation.md §6.5 via analytic.py): n = 2, R = 0.2.
 N, SIGMA, RHO, RADIUS = 2, 1.0, 1.0, 0.2
 # Three decades of nu below the benchmark values, where the boundary layer is thin.
 SMALL_NUS = (5e-8, 5e-7, 5e-6, 5e-5)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Accuracy against cost for the cases with an exact answer (issue 7; FORMULATION.md §3, §6.3, §6.5).
+"""Accuracy against cost for the cases with an exact answer (issue 7; docs/formulation.md §3, §6.3, §6.5).
 
     accuracy_cost.py --build BUILD --out DIR [--case CASE] [--jobs N] [--models csf,...]
                      [--kernels cubic,...] [--hdx 1.0,1.5] [--resolutions 25,50] [--no-report]

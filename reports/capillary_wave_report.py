@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The capillary wave against Prosperetti (1981) (FORMULATION.md §6.6, §7).
+"""The capillary wave against Prosperetti (1981) (docs/formulation.md §6.6, §7).
 
     capillary_wave_report.py OUT_DIR STUDY_DIR [STUDY_DIR ...]
 
@@ -93,7 +93,7 @@ def section(runs):
     p = parameters(any_row)
     omega0 = math.sqrt(p["sigma"] * p["k"] ** 3 / 2)
     ends = sorted({t for _, t in table})
-    md += [f"`capillary_wave_study` (scenes/capillary_wave/capillary_wave.toml, FORMULATION.md §6.6): a0 = "
+    md += [f"`capillary_wave_study` (scenes/capillary_wave/capillary_wave.toml, docs/formulation.md §6.6): a0 = "
            f"{float(any_row['a0'])} (a0 k = {float(any_row['a0']) * p['k']:.3f}), lambda = 1, sigma = {p['sigma']}, rho = 1 "
            f"in both fluids, nu = {p['nu']:.5f} (Laplace number {1 / p['nu'] ** 2:.0f}), c = 10, quintic hdx 1.5, "
            f"omega0 = {omega0:.3f}, runs to t = {', '.join(f'{t:g}' for t in ends)}. The amplitude is the first sine mode of the band's indicator, "

@@ -6,7 +6,7 @@ except the published ones, each with its source).
 import static_interface_report as static
 from morris_runs import summary_rows
 
-# Brackbill, Kothe & Zemach (1992), J. Comput. Phys. 100:335-354, static cylinder (FORMULATION.md
+# Brackbill, Kothe & Zemach (1992), J. Comput. Phys. 100:335-354, static cylinder (docs/formulation.md
 # §7): mean pressure jump over sigma/R between these bounds for their smoothed methods on grids
 # with R/dx = 10 and 20.
 BRACKBILL_RATIO = (0.957, 1.034)
@@ -20,7 +20,7 @@ def verdict(holds, pairs):
     return "confirmed" if share >= 0.8 else "partly" if share >= 0.2 else "not confirmed"
 
 
-MORRIS_SCHEME = {"kernel": "quintic", "hdx": 1.5}  # the scheme of Morris's cases (FORMULATION.md §6.3-6.5)
+MORRIS_SCHEME = {"kernel": "quintic", "hdx": 1.5}  # the scheme of Morris's cases (docs/formulation.md §6.3-6.5)
 
 
 def rod_series(rows, model):
@@ -110,7 +110,7 @@ def claims_section(static_dirs, morris_dirs):
     if morris_dirs:
         rows += resolution_claims(summary_rows(morris_dirs))
     lines = ["Each verdict is computed from the results listed under Provenance. No numbers from Morris (2000) "
-             "itself are available to this project (FORMULATION.md §7): his conclusions enter only as the seed "
+             "itself are available to this project (docs/formulation.md §7): his conclusions enter only as the seed "
              "report states them.", "", "| claim (source) | what we measured | verdict |", "|---|---|---|"]
     lines += [f"| {c} | {m} | **{v}** |" for c, m, v in rows]
     return lines

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Drops at a density ratio of 1000 with the volume formulation of Hu & Adams (2006) (FORMULATION.md
+"""Drops at a density ratio of 1000 with the volume formulation of Hu & Adams (2006) (docs/formulation.md
 §6.7): the static drop (pressure jump against sigma/R) and the oscillating drop (period against
 the inviscid mode-2 period for the drop's two densities).
 
@@ -165,7 +165,7 @@ def main():
     static, oscillating = runs_of(runs, STATIC), runs_of(runs, OSCILLATING)
     md = ["## Density ratio 1000: the volume formulation", "",
           "`morris_study density_ratio_static_drop` and `density_ratio_oscillating_drop` (scenes/density_ratio, "
-          "FORMULATION.md §6.7): a drop of density 1 in a fluid of density 0.001 with the drop's bulk modulus ρ0c² "
+          "docs/formulation.md §6.7): a drop of density 1 in a fluid of density 0.001 with the drop's bulk modulus ρ0c² "
           "and kinematic viscosity, quintic hdx 1.5, particle volumes 1/Σ_b W_ab and the Hu & Adams (2006) pressure "
           "force ([physics] particle_volume = \"inverse_number_density\", pressure = \"hu_adams\"). Each configuration "
           "also runs at ratio 1 (the same scene with the outer density, sound speed and viscosity of the drop) and "

@@ -131,7 +131,7 @@ def viscous_reference(run):
 
 
 def irrotational_damping(run):
-    """The 2D estimate 2 n^2 nu / R^2 (FORMULATION.md §6.5); NaN in 3D, where none is implemented for two fluids."""
+    """The 2D estimate 2 n^2 nu / R^2 (docs/formulation.md §6.5); NaN in 3D, where none is implemented for two fluids."""
     if run.dim != 2:
         return math.nan
     return analytic.drop_damping_rate_2d_irrotational(MODE, run.mu / RHO, run.num("radius"))

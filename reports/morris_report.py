@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tables, findings and figures of the Morris (2000) drop cases (FORMULATION.md §6.3-6.5, §7).
+"""Tables, findings and figures of the Morris (2000) drop cases (docs/formulation.md §6.3-6.5, §7).
 
     morris_report.py OUT_DIR STUDY_DIR [STUDY_DIR ...]
 
@@ -36,8 +36,8 @@ def main():
     fits = {r.row["label"]: damped_fit(r) for r in oscillating}
     schemes = ", ".join(sorted({f"{r.row['kernel']} kernel, hdx {r.row['hdx']}" for r in runs.values()}))
     md = ["## Morris (2000) drop cases", "",
-          f"`morris_study` runs (FORMULATION.md §6.3-6.5), {schemes}, three surface-tension models; "
-          "analytic values from reference/analytic.py (FORMULATION.md §7). Errors are (measured - analytic) / analytic.",
+          f"`morris_study` runs (docs/formulation.md §6.3-6.5), {schemes}, three surface-tension models; "
+          "analytic values from reference/analytic.py (docs/formulation.md §7). Errors are (measured - analytic) / analytic.",
           ""]
     findings = [status_sentence(list(runs.values()))]
     if rod:

@@ -16,13 +16,13 @@ from study_io import open_table, table_path
 MODELS = ("csf", "stress", "singularity_free")
 STATUSES = ("ok", "blown_up")
 CASES = ("equilibrium_rod", "square_droplet", "oscillating_rod")  # morris_study's cases and table names
-SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (FORMULATION.md §6.8; reports/sphere_report.py)
-# its density-ratio cases (FORMULATION.md §6.7; reports/density_ratio_report.py)
+SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (docs/formulation.md §6.8; reports/sphere_report.py)
+# its density-ratio cases (docs/formulation.md §6.7; reports/density_ratio_report.py)
 DENSITY_RATIO_CASES = ("density_ratio_static_drop", "density_ratio_oscillating_drop")
 DIM = {"static_sphere": 3, "oscillating_sphere": 3}   # 2 for the others
-MODE = 2                    # the oscillating rod's initial field excites mode 2 (FORMULATION.md §6.5)
-RHO = 1.0                   # rho_in = rho_out of a summary written before it held the densities (FORMULATION.md §6.5)
-INVISCID_MU_LIMIT = 0.005   # compare periods with the inviscid T0 only up to this mu (FORMULATION.md §6.5)
+MODE = 2                    # the oscillating rod's initial field excites mode 2 (docs/formulation.md §6.5)
+RHO = 1.0                   # rho_in = rho_out of a summary written before it held the densities (docs/formulation.md §6.5)
+INVISCID_MU_LIMIT = 0.005   # compare periods with the inviscid T0 only up to this mu (docs/formulation.md §6.5)
 FIT_FROM = 0.02             # the damped-sinusoid fit skips the start-up before this time
 CLOSING_COLUMNS = ("case", "model", "particles_across", "mu", "pressure_jump_error_rel", "capillary_number",
                    "period_error_rel", "period_error_viscous_rel", "period_fit", "damping_fit", "status")

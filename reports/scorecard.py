@@ -78,7 +78,7 @@ def pick(rows, **wanted):
 def scores(model, morris, static, quick):
     """{metric: value} of one model from its Morris summary rows and static-interface rows (None: not run)."""
     f = lambda row, column: number(row[column]) if row else None
-    scheme = dict(model=model, kernel="quintic", hdx=1.5)  # the Morris cases' scheme (FORMULATION.md §6.3-6.5)
+    scheme = dict(model=model, kernel="quintic", hdx=1.5)  # the Morris cases' scheme (docs/formulation.md §6.3-6.5)
     rods = [pick(morris, case="equilibrium_rod", particles_across=float(n), mu=0.05, **scheme)
             for n in ((25,) if quick else (25, 50))]
     errors = [f(r, "pressure_jump") / f(r, "pressure_jump_expected") - 1 if r else None for r in rods]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tables, findings and figures of the 3D drop cases (FORMULATION.md §6.8, §7): the static sphere
+"""Tables, findings and figures of the 3D drop cases (docs/formulation.md §6.8, §7): the static sphere
 (pressure jump against 2 sigma/R, parasitic currents) and the oscillating sphere (period against
 the inviscid 3D mode-2 period of Lamb 1932 §275).
 
@@ -46,7 +46,7 @@ def main():
     static, oscillating = (runs_of(runs, c) for c in SPHERE_CASES)
     schemes = ", ".join(sorted({f"{r.row['kernel']} kernel, hdx {r.row['hdx']}" for r in runs.values()}))
     md = ["## 3D drops: static and oscillating sphere", "",
-          f"`morris_study static_sphere` and `oscillating_sphere` runs (FORMULATION.md §6.8), {schemes}, in a periodic "
+          f"`morris_study static_sphere` and `oscillating_sphere` runs (docs/formulation.md §6.8), {schemes}, in a periodic "
           "unit box; analytic values from reference/analytic.py (Young-Laplace 2σ/R, Lamb's 3D mode-2 frequency). "
           "Particles across the box 20, 30, 40: R/dx = 5, 7.5, 10, coarser than the 2D cases' 6.25 to 25 (a 3D "
           "run at 40 across holds 64 000 particles). Errors are (measured - analytic) / analytic.", ""]

@@ -221,7 +221,7 @@ def section(rows, record):
         md += [f"**Incomplete study** (status: {(record or {}).get('status', 'no provenance.json')}): the tables "
                "below are partial.", ""]
     base = base_case(rows)
-    md += [f"The equilibrium rod (FORMULATION.md §6.3) at {first['particles_across']} particles across "
+    md += [f"The equilibrium rod (docs/formulation.md §6.3) at {first['particles_across']} particles across "
            f"(dx = {fmt(float(first['dx']))}), run to t = {fmt(t_full)} with every surface-tension model, one parameter "
            "varied at a time around the base case"
            + (f" sigma = {base[0]}, c = {base[1]}, rho_drop / rho_outer = {base[2]}, hdx = {base[3]}, automatic dt"
@@ -235,7 +235,7 @@ def section(rows, record):
            "capillary number Ca = mu max|v| / sigma (second half): the verdict judges growth within a run, not the "
            "size of a steady parasitic flow, which Ca shows. "
            "The dt axes use a fixed dt, k times the capillary limit at t = 0, with `allow_unstable_dt`, in two "
-           "settings chosen so that the capillary and sound limits separate (FORMULATION.md §5): there dt is also "
+           "settings chosen so that the capillary and sound limits separate (docs/formulation.md §5): there dt is also "
            "given as a multiple of the sound and viscous limits.", ""]
     short = [r for r in rows if short_run(r, t_full)]
     if short:

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tables, conclusions and figures of the static-interface KE study (FORMULATION.md §6.1).
+"""Tables, conclusions and figures of the static-interface KE study (docs/formulation.md §6.1).
 
     static_interface_report.py OUT_DIR STUDY_DIR [STUDY_DIR ...]
 
@@ -103,7 +103,7 @@ def compare(groups, better, worse, what):
 def main():
     out, folders = section_arguments(__doc__)
     groups, series, budget = read(folders)
-    md = ["# Static flat interface, KE study (FORMULATION.md §6.1)", "",
+    md = ["# Static flat interface, KE study (docs/formulation.md §6.1)", "",
           "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A), "
           "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "
           "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "

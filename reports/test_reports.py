@@ -194,7 +194,7 @@ class SphereNumbers(unittest.TestCase):
         self.assertAlmostEqual(morris_numbers.expected_jump(sphere), 8.0, places=12)
         self.assertAlmostEqual(morris_numbers.expected_jump(rod), 4.0, places=12)
         self.assertAlmostEqual(morris_numbers.jump_error(sphere), 0.1, places=12)
-        # omega^2 = 24 sigma / (5 rho R^3) for n = 2, equal densities (FORMULATION.md §7)
+        # omega^2 = 24 sigma / (5 rho R^3) for n = 2, equal densities (docs/formulation.md §7)
         period = morris_numbers.inviscid_period(self.run_of("oscillating_sphere"))
         self.assertAlmostEqual(period, 2 * 3.141592653589793 / (24 / (5 * 0.25 ** 3)) ** 0.5, places=12)
         self.assertEqual(morris_numbers.laplace_label(sphere), "2σ/R")
@@ -213,10 +213,10 @@ class DensityRatioRuns(unittest.TestCase):
         mass = self.run_of("0.001", "mass_over_density")
         self.assertEqual(len({light.key, equal.key, mass.key}), 3)
         self.assertEqual(morris_runs.Run({**light.row, "rho_out": "1", "particle_volume": "mass_over_density"}).model, "csf")
-        # omega^2 = 6 sigma / ((rho_in + rho_out) R^3) (FORMULATION.md §7): the periods scale as sqrt(rho_in + rho_out)
+        # omega^2 = 6 sigma / ((rho_in + rho_out) R^3) (docs/formulation.md §7): the periods scale as sqrt(rho_in + rho_out)
         self.assertAlmostEqual(morris_numbers.inviscid_period(light) / morris_numbers.inviscid_period(equal),
                                (1.001 / 2) ** 0.5, places=12)
-        self.assertAlmostEqual(morris_numbers.inviscid_period(equal), 0.32446, places=4)  # FORMULATION.md §7: 0.3245
+        self.assertAlmostEqual(morris_numbers.inviscid_period(equal), 0.32446, places=4)  # docs/formulation.md §7: 0.3245
         # a summary written before the densities were columns reads as Morris' equal densities
         old = morris_runs.Run({k: v for k, v in equal.row.items() if k not in ("rho_in", "rho_out", "particle_volume")})
         self.assertEqual((old.rho_in, old.rho_out, old.model), (1.0, 1.0, "csf"))

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The Neumann-triangle lens of three phases (FORMULATION.md §6.7; Hu & Adams 2006).
+"""The Neumann-triangle lens of three phases (docs/formulation.md §6.7; Hu & Adams 2006).
 
     three_phase_report.py OUT_DIR STUDY_DIR [STUDY_DIR ...]
 

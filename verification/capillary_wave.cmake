@@ -1,4 +1,4 @@
-# The capillary wave against Prosperetti (1981) (FORMULATION.md §6.6): a library used by the ctest
+# The capillary wave against Prosperetti (1981) (docs/formulation.md §6.6): a library used by the ctest
 # gate (test_capillary_wave.cpp) and the study program (label "study"), and the check that the
 # reference table the C++ reads is what reference/capillary_wave_table.py writes from the scene.
 sphst_case_library(sphst_capillary_wave capillary_wave capillary_wave/capillary_wave_case.cpp)

@@ -1,6 +1,6 @@
 #pragma once
 // The time loop of the verification cases: steps a simulation to t_end with the automatic time
-// step (FORMULATION.md §5), or with `fixed_dt` when given (a stability study's deliberately
+// step (docs/formulation.md §5), or with `fixed_dt` when given (a stability study's deliberately
 // unstable step; the last step is clipped to land on t_end), landing exactly on each time in
 // `stops` (a gate's end time), stops at a blow-up (run/blow_up.hpp), and calls
 // on_step(t, step, diagnostics, last) after every step (last: the final call, at t_end or at the

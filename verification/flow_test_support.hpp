@@ -30,7 +30,7 @@ inline SceneConfig box_scene(int dim, Real length, Real dx, KernelType kernel, R
   return s;
 }
 
-// A band region lower < y < upper of `phase` (the flat interfaces of FORMULATION.md §6.1).
+// A band region lower < y < upper of `phase` (the flat interfaces of docs/formulation.md §6.1).
 inline RegionConfig band_region(Real lower, Real upper, int phase = 1) {
   RegionConfig band;
   band.shape = RegionConfig::Shape::band;

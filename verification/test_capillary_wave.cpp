@@ -1,4 +1,4 @@
-// The capillary wave (verification/capillary_wave/, FORMULATION.md §6.6): the interface-wave
+// The capillary wave (verification/capillary_wave/, docs/formulation.md §6.6): the interface-wave
 // displacement of the initial lattice (solver/setup/interface_wave_displacement.hpp) against
 // finite differences, the particles it makes (interface position, uniform summation density),
 // the amplitude measure on particle sets whose answer is known, the reference table's reader, and

@@ -1,5 +1,5 @@
 // The flow physics' building blocks against analytic values: equations of state and their
-// compressional energies, the time-step limits of FORMULATION.md §5, and summation density on
+// compressional energies, the time-step limits of docs/formulation.md §5, and summation density on
 // a uniform lattice (equal to rho0 times the lattice sum S0 of the kernel).
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ TEST(EquationOfState, PressureVanishesAtRho0AndItsSlopeIsCSquared) {
   EXPECT_NEAR(tait_pressure(1013, rho0, c, 1), isothermal_pressure(1013, rho0, c), 1e-12 * c * c * 13);
 }
 
-// du/drho = p / rho^2 with u(rho0) = 0 (FORMULATION.md §2), checked by central differences
+// du/drho = p / rho^2 with u(rho0) = 0 (docs/formulation.md §2), checked by central differences
 // (step 1e-4 rho0: truncation ~1e-8 relative, round-off ~eps |u| / 1e-4 ~ 1e-12 relative).
 TEST(EquationOfState, CompressionalEnergyIsTheIntegralOfPOverRhoSquared) {
   const Real rho0 = 2, c = 15;
@@ -54,7 +54,7 @@ TEST(EquationOfState, CompressionalEnergyIsTheIntegralOfPOverRhoSquared) {
   }
 }
 
-// The numbers quoted in FORMULATION.md §5 for dx = 0.01, hdx 1.5, c = 20: sound limit 1.9e-4.
+// The numbers quoted in docs/formulation.md §5 for dx = 0.01, hdx 1.5, c = 20: sound limit 1.9e-4.
 TEST(TimeStepLimits, FormulasOfSection5) {
   const Real h = 1.5 * 0.01;
   EXPECT_DOUBLE_EQ(sound_time_step_limit(h, 20, 0), 0.25 * h / 20);

@@ -11,7 +11,7 @@ namespace sphst {
 namespace {
 
 // Total energy (kinetic + compressional) is conserved by the semi-discrete equations only with
-// summation density, the p/rho^2 pressure form, no viscosity and no XSPH (FORMULATION.md §2);
+// summation density, the p/rho^2 pressure form, no viscosity and no XSPH (docs/formulation.md §2);
 // a symplectic integrator then has an energy error O(dt^2). Random velocities of speed 1
 // (Mach 0.1) in a periodic box make the energy exchange between kinetic and compressional.
 SceneConfig one_phase_box() {

@@ -1,4 +1,4 @@
-// Interface geometry on the cases where the answer is exact (issue 4 gates; FORMULATION.md §3):
+// Interface geometry on the cases where the answer is exact (issue 4 gates; docs/formulation.md §3):
 // - a flat interface on a lattice: unit normals exactly +-y and zero curvature, to round-off;
 // - a linear field: the difference-form gradient (R 4.10) is off by exactly its lattice moment
 //   matrix, M^T g instead of g, and the Bonet-Lok corrected form is exact on any arrangement;
@@ -153,7 +153,7 @@ TEST(InterfaceFlat, UnitNormalsAreExactAndCurvatureIsZeroToRoundOff) {
 // 1/16 (3D), g and c0 binary fractions: positions, pair vectors, f and every f_b - f_a are exact.
 // (1) At a particle whose support lies inside the box, the difference-form gradient (R 4.10)
 //     sum_b V (f_b - f_a) grad_a W_ab equals M^T g, M = sum_b V r_ba (x) grad_a W_ab, the lattice
-//     moment matrix (FORMULATION.md §1), so it is off by exactly (M^T - I) g. The test sums M
+//     moment matrix (docs/formulation.md §1), so it is off by exactly (M^T - I) g. The test sums M
 //     itself over the same (bitwise equal) pair terms in another order, so the two differ only by
 //     the rounding of the products and of the two sums:
 //       |grad_k - (M^T g)_k| <= 2 gamma_{N+d+2} sum_b V (sum_i |g_i r_ba,i|) |grad_k W_ab|.

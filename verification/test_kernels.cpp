@@ -1,4 +1,4 @@
-// Kernel property tests (FORMULATION.md §1), typed over every (shape, dimension) pair the suite
+// Kernel property tests (docs/formulation.md §1), typed over every (shape, dimension) pair the suite
 // defines: cubic, quintic and Gaussian in 1D/2D/3D, Wendland C2/C4 in 2D/3D. Everything goes
 // through Kernel<Shape, Dim> with h != 1, so the h-scaling is tested too.
 //
@@ -204,7 +204,7 @@ TYPED_TEST_SUITE(KernelTest, Cases, CaseNames);
 // (a) Normalisation: the quadrature is exact for the piecewise polynomials, so |I - 1| is
 // round-off (1e-13 allows ~100 roundings of the O(1) partial sums). The truncated Gaussian is
 // compared with its exact truncated integral (its quadrature error is ~1e-28), and its loss
-// 1 - I with the values FORMULATION.md §1 documents (given there to two digits).
+// 1 - I with the values docs/formulation.md §1 documents (given there to two digits).
 TYPED_TEST(KernelTest, IntegralOfWIsOneOrTheExactTruncatedValue) {
   using Shape = typename TestFixture::Shape;
   constexpr int Dim = TestFixture::Dim;

@@ -1,7 +1,7 @@
 // The analyses of the Morris drop cases (verification/morris_cases/morris_case.hpp) against
 // signals whose answer is known (the period of a damped oscillation, also when it is quantised
 // in steps as the x semi-axis is; the time-averaged pressure jump), and the short gates of the
-// three cases (FORMULATION.md §6.3-6.5): equilibrium rod, square droplet, oscillating rod, and
+// three cases (docs/formulation.md §6.3-6.5): equilibrium rod, square droplet, oscillating rod, and
 // of their 3D counterparts (§6.8): static sphere, oscillating sphere, and of the drops at a
 // density ratio of 1000 (§6.7).
 #include <gtest/gtest.h>
@@ -219,7 +219,7 @@ TEST(MorrisCases, DensityRatio1000StaticDropPressureJumpIsSigmaOverR) {
 
 // The oscillating drop at 1:1000 against the same drop at ratio 1, CSF, 25 across (R = 5 dx),
 // t = 0.6 (the study's runs): the inviscid mode-2 period scales as sqrt(rho_in + rho_out), so
-// T(1:1000) / T(1:1) = sqrt(1.001 / 2) = 0.7075 (FORMULATION.md §7). At this resolution each
+// T(1:1000) / T(1:1) = sqrt(1.001 / 2) = 0.7075 (docs/formulation.md §7). At this resolution each
 // period is 45-50 % long, but the ratio is what tests the density ratio: the study's ratios are
 // 0.680 and 0.688 at 25 and 50 across (it moves 1.2 % with resolution), and the viscous
 // lengthening differs between the two (at most the ratio-1 drop's +6 % of viscous_rod.py: the

@@ -14,7 +14,7 @@
 namespace sphst {
 namespace {
 
-// The static flat interface of FORMULATION §6.1. The two phases are spelt differently
+// The static flat interface of docs/formulation.md §6.1. The two phases are spelt differently
 // (1.0 / 1) so that a test can replace a value of one of them.
 const std::string flat_interface = R"(# Static flat interface
 dim = 2

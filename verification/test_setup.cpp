@@ -17,7 +17,7 @@
 namespace sphst {
 namespace {
 
-SceneConfig flat_interface_scene() {  // FORMULATION.md §6.1, built directly
+SceneConfig flat_interface_scene() {  // docs/formulation.md §6.1, built directly
   SceneConfig s;
   s.file = "flat.toml";
   s.dim = 2;
@@ -182,7 +182,7 @@ TEST(InitialVelocity, DirectionsAreIsotropic) {
   EXPECT_LT(std::abs(s2), five_sigma);
 }
 
-// The oscillating rod's field (FORMULATION.md §6.5) is divergence-free (its divergence is
+// The oscillating rod's field (docs/formulation.md §6.5) is divergence-free (its divergence is
 // (x^2 - y^2)(f'/r + f/(r0 r)) with f = V0 e^(-r/r0)/r0, which vanishes): a central difference
 // of step e leaves O(e^2) of the third derivatives, ~1e-6 of the gradient scale V0/r0 here. It
 // stretches the drop along x and squeezes it along y (mode 2): u(x, 0) = V0 (x/r0) e^(-|x|/r0),

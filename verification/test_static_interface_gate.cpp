@@ -1,4 +1,4 @@
-// CI gate of the static-interface KE study (FORMULATION.md §6.1; issue: surface tension): every
+// CI gate of the static-interface KE study (docs/formulation.md §6.1; issue: surface tension): every
 // configuration of the gate set runs to t_gate = 0.05 without blowing up and with its KE growth
 // log10 KE(t_gate) - log10 KE(0) at or below the bound stored in
 // verification/baselines/static_interface_ke_gate.csv. That file is a regression baseline made

@@ -1,4 +1,4 @@
-// Surface-tension forces (FORMULATION.md §4) on static drops, from one evaluation with the EOS
+// Surface-tension forces (docs/formulation.md §4) on static drops, from one evaluation with the EOS
 // pressure switched off (continuity density at rho0 gives p = 0 exactly), so the acceleration
 // is the surface tension's alone (for the singularity-free form including its p* part).
 #include <gtest/gtest.h>
@@ -402,7 +402,7 @@ TEST(SurfaceTension, StressTimesAVectorIsTheStressMatrixTimesIt) {
 }
 
 TEST(SurfaceTension, CapillaryTimeStepOfSection5) {
-  // dx = 0.01, hdx 1.5, rho 1, sigma 1: 0.25 sqrt(h^3 / (2 pi)) = 1.8e-4 (FORMULATION.md §5).
+  // dx = 0.01, hdx 1.5, rho 1, sigma 1: 0.25 sqrt(h^3 / (2 pi)) = 1.8e-4 (docs/formulation.md §5).
   EXPECT_NEAR(capillary_time_step_limit(0.015, 1.0, 1.0), 1.8e-4, 0.05e-4);
   EXPECT_DOUBLE_EQ(capillary_time_step_limit(0.015, 1.0, 4.0), 0.5 * capillary_time_step_limit(0.015, 1.0, 1.0));
 }

@@ -1,4 +1,4 @@
-// Surface tension of three or more phases (FORMULATION.md §3-4; Hu & Adams 2006): the phase-wise
+// Surface tension of three or more phases (docs/formulation.md §3-4; Hu & Adams 2006): the phase-wise
 // decomposition of the pair coefficients, the scene keys and their refusals, and the forces of
 // the per-phase colours against the two-phase model they must reduce to.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The Neumann-triangle gate (FORMULATION.md §6.7; Hu & Adams 2006): the lens of
+// The Neumann-triangle gate (docs/formulation.md §6.7; Hu & Adams 2006): the lens of
 // scenes/three_phase/neumann_lens.toml (equal coefficients, every angle 120 deg) with CSF at 50
 // particles across, run to t = 0.5 (8.6 capillary times sqrt(rho R^3 / sigma) of the initial disc;
 // the spreading lens's kinetic energy peaks at t = 0.05 and is below 2 % of the peak at t = 0.5,

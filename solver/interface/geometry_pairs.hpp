@@ -1,5 +1,5 @@
 #pragma once
-// The interface-geometry formulas of FORMULATION.md §3, each written once: the term one
+// The interface-geometry formulas of docs/formulation.md §3, each written once: the term one
 // neighbour b adds to particle a's sum, and the step that turns the sum into the result.
 // Notation: V_b = m_b / rho_b, r_ab = x_a - x_b, grad_W = grad_a W_ab = F(|r_ab|) r_ab.
 // Sign convention: n = grad c points into colour 1 and kappa = -div n^ (Brackbill's), so a

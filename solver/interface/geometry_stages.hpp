@@ -1,5 +1,5 @@
 #pragma once
-// The interface-geometry stages (FORMULATION.md §3), templated on the kernel K (which fixes the
+// The interface-geometry stages (docs/formulation.md §3), templated on the kernel K (which fixes the
 // dimension) and on the neighbour search; each stage is one gather sweep (gather.hpp) over the
 // pair formulas of geometry_pairs.hpp:
 //   compute_volumes              m, rho                     -> volume

@@ -1,5 +1,5 @@
 #pragma once
-// Per-particle interface geometry (FORMULATION.md §3), one array per quantity, indexed like the
+// Per-particle interface geometry (docs/formulation.md §3), one array per quantity, indexed like the
 // particle arrays. Recomputed from the particles whenever it is needed (after a reorder), so it
 // is never reordered itself.
 #include <cstdint>

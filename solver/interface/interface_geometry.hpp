@@ -1,5 +1,5 @@
 #pragma once
-// Interface geometry of a scene (FORMULATION.md §3): the run-time choices of the scene (kernel,
+// Interface geometry of a scene (docs/formulation.md §3): the run-time choices of the scene (kernel,
 // per-stage hdx, normal and curvature forms, reliable_eps) dispatched once into the templated
 // stages of geometry_stages.hpp. The entry point for `sphst geometry` and for the time loop.
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// Cubic B-spline kernel, Monaghan (1992); FORMULATION.md §1. Support 2h, C2.
+// Cubic B-spline kernel, Monaghan (1992); docs/formulation.md §1. Support 2h, C2.
 #include <algorithm>
 #include <numbers>
 
@@ -29,7 +29,7 @@ struct CubicSpline {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
-  // sigma_d: 2/3, 10/(7 pi), 1/pi; Monaghan 1992; FORMULATION.md §1.
+  // sigma_d: 2/3, 10/(7 pi), 1/pi; Monaghan 1992; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {
     static_assert(Dim >= 1 && Dim <= 3);

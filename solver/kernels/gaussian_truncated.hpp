@@ -1,5 +1,5 @@
 #pragma once
-// Gaussian kernel truncated at 3h, UNSHIFTED; FORMULATION.md §1.
+// Gaussian kernel truncated at 3h, UNSHIFTED; docs/formulation.md §1.
 //
 // f(q) = exp(-q^2) for q < 3 and 0 beyond, the common form. It is not shifted to reach zero at
 // the cutoff, so W jumps by sigma_d / h^d * e^-9 (e^-9 = 1.2e-4 of W(0)) at q = 3, and the
@@ -18,7 +18,7 @@ struct GaussianTruncated {
   static constexpr Real support = 3;
   static constexpr KernelType type = KernelType::gaussian;
 
-  // f(q) = exp(-q^2) for q < 3, else 0; FORMULATION.md §1. (A select, not a branch.)
+  // f(q) = exp(-q^2) for q < 3, else 0; docs/formulation.md §1. (A select, not a branch.)
   static Real f(Real q) { return q < support ? std::exp(-q * q) : Real(0); }
 
   // (df/dq)/q = -2 exp(-q^2) for q < 3, else 0.
@@ -26,7 +26,7 @@ struct GaussianTruncated {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
-  // sigma_d = pi^(-d/2) (of the untruncated Gaussian); FORMULATION.md §1.
+  // sigma_d = pi^(-d/2) (of the untruncated Gaussian); docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {
     static_assert(Dim >= 1 && Dim <= 3);

@@ -1,6 +1,6 @@
 #pragma once
 // A kernel of a given shape (cubic_spline_monaghan1992.hpp, ...) in a given dimension, scaled by
-// the smoothing length h: W(r) = sigma_d / h^d * f(r/h) (FORMULATION.md §1). A value type
+// the smoothing length h: W(r) = sigma_d / h^d * f(r/h) (docs/formulation.md §1). A value type
 // without virtual functions: hot loops are templated on it, and with_kernel() turns the
 // scene's run-time KernelType into that compile-time choice once, outside the loop.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Quintic B-spline kernel, Morris (1996); FORMULATION.md §1. Support 3h, C4.
+// Quintic B-spline kernel, Morris (1996); docs/formulation.md §1. Support 3h, C4.
 #include <algorithm>
 #include <numbers>
 
@@ -34,7 +34,7 @@ struct QuinticSpline {
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
   // sigma_d: 1/120, 7/(478 pi), 1/(120 pi) (not the older, 0.28 % wrong 3/(359 pi));
-  // Morris 1996; FORMULATION.md §1.
+  // Morris 1996; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {
     static_assert(Dim >= 1 && Dim <= 3);

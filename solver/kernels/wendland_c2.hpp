@@ -1,5 +1,5 @@
 #pragma once
-// Wendland C2 kernel (Wendland 1995), in the support-2h scaling of FORMULATION.md §1.
+// Wendland C2 kernel (Wendland 1995), in the support-2h scaling of docs/formulation.md §1.
 // Positive definite in 2D and 3D only; there is no 1D version here.
 #include <algorithm>
 #include <numbers>
@@ -14,7 +14,7 @@ struct WendlandC2 {
   static constexpr Real support = 2;
   static constexpr KernelType type = KernelType::wendland_c2;
 
-  // f(q) = (1 - q/2)^4 (2q + 1), zero for q >= 2; Wendland 1995; FORMULATION.md §1.
+  // f(q) = (1 - q/2)^4 (2q + 1), zero for q >= 2; Wendland 1995; docs/formulation.md §1.
   static Real f(Real q) {
     const Real a = positive_part(1 - Real(0.5) * q);
     const Real a2 = a * a;
@@ -29,7 +29,7 @@ struct WendlandC2 {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
-  // sigma_d: 7/(4 pi) in 2D, 21/(16 pi) in 3D; FORMULATION.md §1.
+  // sigma_d: 7/(4 pi) in 2D, 21/(16 pi) in 3D; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {
     static_assert(Dim == 2 || Dim == 3, "wendland kernels are defined in 2D and 3D only");

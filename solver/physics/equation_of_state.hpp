@@ -1,6 +1,6 @@
 #pragma once
 // Equations of state p(rho) and the compressional energy per unit mass u(rho) that goes with
-// each (du/drho = p / rho^2, u(rho0) = 0), per phase (FORMULATION.md §2).
+// each (du/drho = p / rho^2, u(rho0) = 0), per phase (docs/formulation.md §2).
 #include <cmath>
 #include <vector>
 
@@ -24,7 +24,7 @@ inline Real tait_density(Real p, Real rho0, Real c, Real gamma) {
   return rho0 * std::pow(1 + gamma * p / (c * c * rho0), 1 / gamma);
 }
 
-// Isothermal compressional energy per unit mass (FORMULATION.md §2): c^2 [ln(rho/rho0) + rho0/rho - 1].
+// Isothermal compressional energy per unit mass (docs/formulation.md §2): c^2 [ln(rho/rho0) + rho0/rho - 1].
 inline Real isothermal_compressional_energy(Real rho, Real rho0, Real c) {
   return c * c * (std::log(rho / rho0) + rho0 / rho - 1);
 }

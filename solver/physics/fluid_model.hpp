@@ -1,8 +1,8 @@
 #pragma once
-// Weakly compressible flow (FORMULATION.md §2) assembled from a scene's choices: density by
+// Weakly compressible flow (docs/formulation.md §2) assembled from a scene's choices: density by
 // summation or continuity, an EOS per phase, the pressure force in the symmetric or p/rho^2
 // form, a viscosity model or none, XSPH, particle shifting and the thermal energy equation only
-// when asked for, a surface-tension model (FORMULATION.md §4) with the interface geometry
+// when asked for, a surface-tension model (docs/formulation.md §4) with the interface geometry
 // it needs, gravity, and wall particles when the scene has walls.
 // evaluate() computes the rates at the current state; a term that is not selected runs no
 // loop and owns no array.
@@ -64,7 +64,7 @@ class FluidModel {
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }
   bool has_surface_tension() const { return surface_tension_ != nullptr; }
-  // Capillary limit (FORMULATION.md §5) with rho_avg the mean of the two phases' rho0 (with three
+  // Capillary limit (docs/formulation.md §5) with rho_avg the mean of the two phases' rho0 (with three
   // or more phases: of the worst pair, surface_tension/phase_wise.hpp); unbounded without surface
   // tension.
   Real capillary_time_step() const;

@@ -1,6 +1,6 @@
 #pragma once
 // The flow physics of one particle pair (a, b), each formula once, as small inline functions.
-// Notation of FORMULATION.md: r_ab = r_a - r_b, v_ab = v_a - v_b, grad_W = grad_a W_ab.
+// Notation of docs/formulation.md: r_ab = r_a - r_b, v_ab = v_a - v_b, grad_W = grad_a W_ab.
 #include <algorithm>
 
 #include "core/types.hpp"

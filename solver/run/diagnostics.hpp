@@ -17,7 +17,7 @@ struct Diagnostics {
   Real max_speed = 0;
   Index fastest_particle = -1;            // original id of the particle at max_speed
   std::optional<Index> first_non_finite;  // original id of the first particle with a NaN/inf
-  // Energy budget (FORMULATION.md §2), filled by the simulation from its models:
+  // Energy budget (docs/formulation.md §2), filled by the simulation from its models:
   Real compressional_energy = 0;  // sum m u(rho), u the EOS's compressional energy per unit mass
   Real thermal_energy = 0;        // sum m u_thermal (0 unless the thermal energy equation is on)
   Real surface_energy = 0;        // sigma sum V delta_s (0 without surface tension)

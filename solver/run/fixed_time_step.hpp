@@ -1,5 +1,5 @@
 #pragma once
-// The check of a scene's fixed time step against the stability limits (FORMULATION.md §5).
+// The check of a scene's fixed time step against the stability limits (docs/formulation.md §5).
 #include <span>
 
 #include "physics/time_step_limits.hpp"

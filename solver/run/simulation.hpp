@@ -68,7 +68,7 @@ class Simulation {
   // restarted from the checkpoint (whose first evaluation builds them) continues bitwise.
   void rebuild_neighbours_at_next_evaluation() { rebuild_ = true; }
 
-  // The stability limits at the current state (FORMULATION.md §5).
+  // The stability limits at the current state (docs/formulation.md §5).
   std::array<TimeStepLimit, 4> time_step_limits(Real max_speed) const {
     return {TimeStepLimit{"sound", sound_time_step_limit(model_.h(), model_.max_sound_speed(), max_speed)},
             TimeStepLimit{"force", force_time_step_limit(model_.h(), rates_.max_acceleration)},

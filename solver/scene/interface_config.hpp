@@ -1,5 +1,5 @@
 #pragma once
-// Interface-geometry choices of a scene (FORMULATION.md §3): [interface] and the per-stage
+// Interface-geometry choices of a scene (docs/formulation.md §3): [interface] and the per-stage
 // smoothing lengths [discretization] hdx_normal, hdx_curvature.
 #include "core/types.hpp"
 

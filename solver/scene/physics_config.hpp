@@ -1,5 +1,5 @@
 #pragma once
-// Flow-physics choices of a scene (FORMULATION.md §2, §5): [physics] and the [time] keys of
+// Flow-physics choices of a scene (docs/formulation.md §2, §5): [physics] and the [time] keys of
 // the integrator. Each term is selectable and absent from the step when not selected.
 #include <array>
 #include <vector>
@@ -40,7 +40,7 @@ struct SurfaceTensionPair {
   Real sigma = 0;
 };
 
-// [physics] surface_tension = { model = ..., sigma = ..., stabilised = ... } (FORMULATION.md §4).
+// [physics] surface_tension = { model = ..., sigma = ..., stabilised = ... } (docs/formulation.md §4).
 // Two phases give sigma; three or more give pairs (SurfaceTensionPhases).
 struct SurfaceTensionConfig {
   SurfaceTensionModel model = SurfaceTensionModel::none;

@@ -1,7 +1,7 @@
 #pragma once
 // The displacement that carries a flat interface onto level + a sin(kx) (scene key
 // [particles.interface_wave], docs/scene_reference.md): the capillary-wave case's initial shape
-// (Prosperetti 1981; FORMULATION.md §6.6). It derives from the stream function
+// (Prosperetti 1981; docs/formulation.md §6.6). It derives from the stream function
 // psi = (a/k) cos(kx) f(|s|/d) (s the signed distance from the level, d the extent), so it is
 // divergence-free whatever f, and with f(u) = (1 - u)^2 (1 + 2u) for u < 1, 0 beyond, it is
 // continuous with its gradient across the interface (no slip, no gap between the phases, unlike

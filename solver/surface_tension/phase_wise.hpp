@@ -1,6 +1,6 @@
 #pragma once
 // Surface tension of three or more phases by the phase-wise decomposition (Hu & Adams 2006,
-// J. Comput. Phys. 213:844; FORMULATION.md §3): one colour C_k per phase (1 on phase k,
+// J. Comput. Phys. 213:844; docs/formulation.md §3): one colour C_k per phase (1 on phase k,
 // 0 elsewhere), its own interface geometry, and the scene's model applied to each with the
 // per-phase coefficient sigma_k of phase_decomposition.hpp, the accelerations and the p*
 // replacements summed over k (p* = p - sum_k sigma_k kappa_k c~_k). A two-phase scene keeps its
@@ -65,7 +65,7 @@ Real surface_energy(const SceneConfig& scene, const Particles<Dim>& p, const Int
   return energy;
 }
 
-// Capillary limit of the worst interface (FORMULATION.md §5): the smallest over the pairs of
+// Capillary limit of the worst interface (docs/formulation.md §5): the smallest over the pairs of
 // phases (i, j) with sigma_ij > 0 of the limit with rho_avg = (rho0_i + rho0_j)/2; for two
 // phases the one pair with the scene's sigma.
 inline Real capillary_time_step(const SceneConfig& scene, Real h) {

@@ -2,7 +2,7 @@
 // Singularity-free surface tension of Morris (2000) (R 4.23-4.25): sigma kappa grad c =
 // grad(sigma kappa c) - sigma c grad kappa; the first term is folded into the pressure that the
 // pressure force sees, p* = p - sigma kappa c~, the second applied as -(sigma/rho) c~ grad kappa.
-// Defaults (FORMULATION.md §4): the smoothed colour c~ in both; kappa = 0 where the normal is
+// Defaults (docs/formulation.md §4): the smoothed colour c~ in both; kappa = 0 where the normal is
 // not reliable (only reliable curvature is used); grad kappa by the difference form over every
 // neighbour (with that kappa = 0), with the curvature stage's kernel, so that the jump of
 // kappa at the edge of the reliable band is seen from both sides, as the p* pressure force sees

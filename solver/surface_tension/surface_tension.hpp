@@ -1,8 +1,8 @@
 #pragma once
-// Surface tension of a two-phase scene (FORMULATION.md §4; three or more phases: phase_wise.hpp): the model the scene names,
+// Surface tension of a two-phase scene (docs/formulation.md §4; three or more phases: phase_wise.hpp): the model the scene names,
 // registered in surface_tension.cpp (how to add one: docs/adding_a_surface_tension_model.md), each in its own file (csf_morris2000.hpp,
 // stress_lafaurie1994.hpp, singularity_free_morris2000.hpp). The interface geometry (colour,
-// normals, curvature, FORMULATION.md §3) is computed first; a model then adds its
+// normals, curvature, docs/formulation.md §3) is computed first; a model then adds its
 // acceleration and may replace the pressure the pressure force sees (p*). Called once per
 // evaluation (a function pointer per evaluation, never per pair).
 #include <span>
@@ -52,7 +52,7 @@ std::string registered_surface_tension_models();
 // Every registered model, in registry order (what a study runs "each model" over).
 std::vector<SurfaceTensionModel> all_surface_tension_models();
 
-// Surface energy sigma sum_a V_a delta_s,a over owned particles (FORMULATION.md §2).
+// Surface energy sigma sum_a V_a delta_s,a over owned particles (docs/formulation.md §2).
 template <int Dim>
 Real surface_energy(const Particles<Dim>& p, const InterfaceFields<Dim>& g, Real sigma);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The surface-tension formulas of Morris (2000) (FORMULATION.md §4), each once. Convention
+// The surface-tension formulas of Morris (2000) (docs/formulation.md §4), each once. Convention
 // (§3): n = grad c points into colour 1, kappa = -div n^ (+1/R on a colour-1 disc), so the
 // capillary force sigma kappa n points into the drop.
 #include "core/types.hpp"
@@ -47,7 +47,7 @@ Vec<Dim> singularity_free_acceleration(Real sigma, Real rho_a, Real c_a, const V
   return (-sigma * c_a / rho_a) * grad_kappa;
 }
 
-// Capillary time-step limit, Brackbill et al. 1992 Eq. 61 / Morris 2000 Eq. 28 (FORMULATION.md §5):
+// Capillary time-step limit, Brackbill et al. 1992 Eq. 61 / Morris 2000 Eq. 28 (docs/formulation.md §5):
 // 0.25 sqrt(rho_avg h^3 / (2 pi sigma)).
 Real capillary_time_step_limit(Real h, Real rho_avg, Real sigma);
 

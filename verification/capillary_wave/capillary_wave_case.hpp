@@ -1,5 +1,5 @@
 #pragma once
-// The capillary-wave case (FORMULATION.md §6.6, §7; issue 8): scenes/capillary_wave/
+// The capillary-wave case (docs/formulation.md §6.6, §7; issue 8): scenes/capillary_wave/
 // capillary_wave.toml run with a chosen surface-tension model, kernel, hdx and resolution
 // (particles per wavelength), its wave amplitude measured every `record_every` steps and compared
 // with Prosperetti's (1981) viscous initial-value solution, tabulated in

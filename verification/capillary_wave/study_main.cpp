@@ -1,4 +1,4 @@
-// The capillary wave against Prosperetti (1981) over models and resolutions (FORMULATION.md §6.6):
+// The capillary wave against Prosperetti (1981) over models and resolutions (docs/formulation.md §6.6):
 //   capillary_wave_study OUT_DIR [--quick] [--model NAME] [--resolution N] [--t-end T]
 // Every registered surface-tension model at 32, 64 and 128 particles per wavelength, the scene's
 // t_end (2, about 3.5 inviscid periods); --quick: 32 per wavelength only. --model, --resolution:

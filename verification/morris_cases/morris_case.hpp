@@ -1,5 +1,5 @@
 #pragma once
-// The Morris (2000) drop cases (FORMULATION.md §6.3-6.5; issue: Morris cases), their 3D
+// The Morris (2000) drop cases (docs/formulation.md §6.3-6.5; issue: Morris cases), their 3D
 // counterparts (§6.8; issue: beyond Morris) and the drops at a density ratio of 1000 (§6.7):
 // the scene files scenes/morris/{equilibrium_rod,square_droplet,oscillating_rod}.toml,
 // scenes/sphere_3d/{static_sphere,oscillating_sphere}.toml and
@@ -94,7 +94,7 @@ struct DropCaseResult {
   std::string blow_up_reason;
   long blow_up_particle = -1;  // original id blow_up_reason blamed
   std::optional<double> fixed_dt;                 // the scene's time.dt; nullopt: automatic
-  std::array<TimeStepLimit, 4> initial_limits{};  // sound, force, viscous, capillary at t = 0 (FORMULATION.md §5)
+  std::array<TimeStepLimit, 4> initial_limits{};  // sound, force, viscous, capillary at t = 0 (docs/formulation.md §5)
   long steps = 0;
   long particles = 0;
   double wall_seconds = 0;
@@ -110,10 +110,10 @@ DropCaseResult run_drop_case(const DropCaseConfig& config);
 // sampled about equally often per unit time.
 int study_record_every(const DropCaseConfig& config);
 
-// Young-Laplace: sigma / R (2D), 2 sigma / R (3D) (FORMULATION.md §7).
+// Young-Laplace: sigma / R (2D), 2 sigma / R (3D) (docs/formulation.md §7).
 double laplace_pressure_jump(const DropCaseResult& result);
 
-// The inviscid mode-2 period of the drop (FORMULATION.md §7, Lamb 1932 §275 in 3D) with the
+// The inviscid mode-2 period of the drop (docs/formulation.md §7, Lamb 1932 §275 in 3D) with the
 // scene's two densities (phase 1 inside).
 double inviscid_mode2_period(const DropCaseResult& result);
 

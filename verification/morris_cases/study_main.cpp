@@ -1,4 +1,4 @@
-// The Morris (2000) drop cases over models and resolutions (FORMULATION.md §6.3-6.5):
+// The Morris (2000) drop cases over models and resolutions (docs/formulation.md §6.3-6.5):
 //   morris_study CASE OUT_DIR [--quick] [--model NAME] [--kernel K] [--hdx H] [--resolution N] [--mu MU]
 //                [--study NAME]
 // CASE: equilibrium_rod (pressure jump vs sigma/R, parasitic currents; 25/50/100 across, t = 2),

@@ -16,7 +16,7 @@ namespace {
 constexpr Axis all_axes[] = {Axis::sigma, Axis::sound_speed, Axis::density_ratio, Axis::hdx, Axis::dt_capillary_bound,
                              Axis::dt_sound_bound};
 
-// The dt axis needs the capillary and sound limits apart (FORMULATION.md §5). At h = 1.5 dx =
+// The dt axis needs the capillary and sound limits apart (docs/formulation.md §5). At h = 1.5 dx =
 // 0.06 their ratio is dt_sound / dt_capillary = sqrt(2 pi sigma / (rho h)) / c = 10.2 sqrt(sigma) / c
 // (0.51 in the base case), and the capillary limit binds only where sigma / c^2 > 0.0096, i.e. the
 // Laplace jump is more than 3.8 % of rho c^2: the separation costs compressibility.

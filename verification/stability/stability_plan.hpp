@@ -1,6 +1,6 @@
 #pragma once
 // The stability map of issue 7 ("Stability at the extremes"): the equilibrium rod
-// (FORMULATION.md §6.3, scenes/morris/equilibrium_rod.toml) with one parameter varied per axis
+// (docs/formulation.md §6.3, scenes/morris/equilibrium_rod.toml) with one parameter varied per axis
 // around the base case (sigma = 1, c = 20, rho_drop / rho_outer = 1, quintic hdx 1.5, automatic
 // dt), at 25 particles across the box (dx = 0.04, R = 6.25 dx: the coarsest level of the Morris
 // rod study, whose pressure-jump errors at 25, 50, 100 across are in reports/results/morris), so

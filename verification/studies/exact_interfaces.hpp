@@ -1,5 +1,5 @@
 #pragma once
-// Interfaces with exact normals and curvature (FORMULATION.md §6.2), in periodic boxes, for the
+// Interfaces with exact normals and curvature (docs/formulation.md §6.2), in periodic boxes, for the
 // geometry tests and studies: a flat band, a circle, a sine-wave band and a sphere. Colour 1 is
 // inside (the band, the disc, the ball). The exact values at a particle are those of the
 // interface point closest to it, in the convention of solver/interface/geometry_pairs.hpp: the
@@ -47,7 +47,7 @@ class ExactInterface {
   virtual std::optional<Vec<Dim>> center() const { return std::nullopt; }
 };
 
-// Band 0.25 < y < 0.75 in the periodic box 0.5 x 1 (FORMULATION.md §6.1): two flat interfaces.
+// Band 0.25 < y < 0.75 in the periodic box 0.5 x 1 (docs/formulation.md §6.1): two flat interfaces.
 std::unique_ptr<ExactInterface<2>> flat_band();
 // Disc (Dim 2) or ball (Dim 3) of radius 0.25 centred in the periodic unit box.
 template <int Dim>

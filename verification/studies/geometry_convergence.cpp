@@ -1,4 +1,4 @@
-// The interface-geometry convergence study (issue 4; FORMULATION.md §3, §6.2): for each shape,
+// The interface-geometry convergence study (issue 4; docs/formulation.md §3, §6.2): for each shape,
 // particle arrangement, kernel, per-stage hdx, normal form and curvature form, the errors of the
 // normal angle and of kappa over the reliable particles (and over those within h_normal of the
 // interface), the error of the interface-averaged curvature, at a sequence of resolutions dx

@@ -1,5 +1,5 @@
 #pragma once
-// The static flat interface KE study (FORMULATION.md §6.1; the seed report's test): the scene
+// The static flat interface KE study (docs/formulation.md §6.1; the seed report's test): the scene
 // scenes/static_flat_interface.toml with sigma = 1 and one configuration (kernel, hdx,
 // per-stage hdx, surface-tension model, seed), run to t_end with the automatic time step.
 // Recorded every `record_every` steps: log10 of the mean KE per particle, the max speed over

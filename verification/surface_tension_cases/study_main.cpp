@@ -1,4 +1,4 @@
-// The static-interface KE study (FORMULATION.md §6.1; issue: surface tension):
+// The static-interface KE study (docs/formulation.md §6.1; issue: surface tension):
 //   static_interface_study OUT_DIR [--quick] [--kernel NAME] [--model NAME] [--seed N] [--base-h] [--stages LIST]
 //                          [--mu MU] [--shifting A]
 // sweeps kernel x (hdx, per-stage hdx) x model x seed, writes OUT_DIR/static_interface_summary.csv

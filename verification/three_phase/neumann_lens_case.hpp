@@ -1,5 +1,5 @@
 #pragma once
-// The Neumann-triangle lens (Hu & Adams 2006; FORMULATION.md §6.7; issue 8): scenes/three_phase/
+// The Neumann-triangle lens (Hu & Adams 2006; docs/formulation.md §6.7; issue 8): scenes/three_phase/
 // neumann_lens.toml (equal coefficients) or neumann_lens_unequal.toml run with a chosen
 // surface-tension model and resolution until the lens has settled, then its shape measured:
 // circles fitted to the 0/2 and 1/2 interfaces, a line to the 0/1 interface away from the lens,

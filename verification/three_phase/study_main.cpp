@@ -1,4 +1,4 @@
-// The Neumann-triangle lens over models, resolutions and coefficient sets (FORMULATION.md §6.7):
+// The Neumann-triangle lens over models, resolutions and coefficient sets (docs/formulation.md §6.7):
 //   three_phase_study OUT_DIR [--quick] [--model NAME] [--resolution N] [--sigmas equal|unequal] [--t-end T]
 // Every registered surface-tension model at 50, 100 and 150 particles across the unit box, both
 // coefficient sets (scenes/three_phase/neumann_lens.toml: equal, 120 deg; neumann_lens_unequal.toml:
