@@ -22,5 +22,11 @@ add_test(NAME report.scorecard_quick
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scorecard.py csf --quick --jobs 1
                  --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/scorecard_quick)
 set_tests_properties(report.scorecard_quick PROPERTIES LABELS report TIMEOUT 900)
+# Which commit made each stored result and how much of the code has changed since (printed in
+# the test log; reports/results/PROVENANCE.md is the stored table); fails when a result names no
+# commit.
+add_test(NAME report.results_provenance COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --check
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(report.results_provenance PROPERTIES LABELS report)
 add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)
