@@ -7,15 +7,11 @@
 // the counters us_STAGE are the step's own stage timers, microseconds per step.
 // Run: ./build/benchmarks/bench_static_interface [--benchmark_filter=Scaling]
 #include <benchmark/benchmark.h>
-#include <omp.h>
 
 #include <cmath>
-#include <cstdio>
-#include <map>
 #include <string>
 
-#include "run/simulation.hpp"
-#include "setup/make_particles.hpp"
+#include "step_benchmark.hpp"
 #include "target_scene.hpp"
 
 namespace sphst {
@@ -25,19 +21,6 @@ constexpr const char* kernels[] = {"cubic", "quintic"};
 
 constexpr double peer_dx = 0.01, peer_dt = 1.649e-4;  // the peer's scene and fixed dt (issue 7)
 
-void run_steps(benchmark::State& state, const SceneConfig& scene, double dt, int threads) {
-  omp_set_num_threads(threads);
-  Simulation<2> sim(scene, make_particles<2>(scene));
-  sim.step(dt);  // warm: every buffer at its size
-  const std::map<std::string, double> before = sim.timers().seconds();
-  for (auto _ : state) sim.step(dt);
-  state.SetItemsProcessed(state.iterations() * sim.particles().size());
-  state.counters["particles"] = static_cast<double>(sim.particles().size());
-  // The step's own stage timers (run/stage_timers.hpp): microseconds per step in each stage.
-  for (const auto& [stage, seconds] : sim.timers().seconds())
-    state.counters["us_" + stage] = (seconds - before.at(stage)) * 1e6 / static_cast<double>(state.iterations());
-}
-
 // range(0): kernel, range(1): threads, range(2): 0 = skin 0 (the neighbour list rebuilt every
 // step), 1 = the default skin (the Verlet list reused).
 void BM_TargetStep(benchmark::State& state) {
@@ -45,7 +28,7 @@ void BM_TargetStep(benchmark::State& state) {
   SceneConfig scene = target_scene<2>(kernel, "csf", peer_dx);
   if (state.range(2) == 0) scene.skin = 0;
   state.SetLabel(std::string(kernel) + " hdx 1.5 csf skin " + std::to_string(scene.skin));
-  run_steps(state, scene, peer_dt, static_cast<int>(state.range(1)));
+  run_steps<2>(state, scene, peer_dt, static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
@@ -54,7 +37,7 @@ void BM_Scaling(benchmark::State& state) {
   const long nx = 2 * std::lround(std::sqrt(static_cast<double>(state.range(0)) / 8));  // even
   const double dx = 0.5 / static_cast<double>(nx);
   state.SetLabel("cubic hdx 1.5 csf");
-  run_steps(state, target_scene<2>("cubic", "csf", dx), peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
+  run_steps<2>(state, target_scene<2>("cubic", "csf", dx), peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_Scaling)
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})

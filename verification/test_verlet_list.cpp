@@ -24,25 +24,16 @@
 namespace sphst {
 namespace {
 
-// b -> |r_ab| for every neighbour b of a within the support, by brute force (minimum image).
-template <int Dim>
-std::map<Index, Real> brute_force_pairs(Index a, std::span<const Vec<Dim>> x, Index candidates, const Domain<Dim>& domain,
-                                        Real support) {
-  std::map<Index, Real> pairs;
-  for (Index b = 0; b < candidates; ++b) {
-    const Real r = domain.minimum_image(x[static_cast<std::size_t>(a)] - x[static_cast<std::size_t>(b)]).norm();
-    if (r < support) pairs[b] = r;
-  }
-  return pairs;
-}
-
 // The list's pairs of query a against the brute force's: the same neighbours, r and r_ab to
 // round-off of the coordinates (the list adds the stencil's shift, the brute force rounds the
 // minimum image), and no pair twice. Pairs within 1e-12 of the support may fall either way.
+// The brute force (cell_grid.hpp) runs over the particles x[0 .. candidates-1].
 template <int Dim>
 void expect_pairs_of(Index a, const NeighbourList<Dim>& list, std::span<const Vec<Dim>> x, Index candidates,
                      const Domain<Dim>& domain, Real support) {
-  std::map<Index, Real> expected = brute_force_pairs<Dim>(a, x, candidates, domain, support);
+  std::map<Index, Real> expected;
+  for_each_neighbour_brute_force<Dim>(a, x.first(static_cast<std::size_t>(candidates)), domain, support,
+                                      [&](Index b, const Vec<Dim>&, Real r2) { expected[b] = std::sqrt(r2); });
   std::map<Index, Real> listed;
   list.for_each_pair(a, [&](Index b, const Vec<Dim>& r_ab, Real r) {
     ASSERT_TRUE(listed.emplace(b, r).second) << "pair (" << a << ", " << b << ") listed twice";
@@ -180,17 +171,15 @@ TEST(VerletList, SkinZeroRebuildsAtEveryEvaluation) {
   }
 }
 
-// Positions and velocities after 40 steps with list reuse and a forced rebuild now and then, on
-// 1 and 2 threads: bitwise the same.
+// Positions and velocities after 60 steps with list reuse and the rebuilds it needs (about one
+// in 20 steps), on 1 and 2 threads: bitwise the same.
 TEST(VerletList, RunIsBitwiseTheSameOnOneAndTwoThreads) {
   std::vector<Particles<2>> results;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    Simulation<2> sim(stirred_box(0.1), with_a_fast_particle(make_particles<2>(stirred_box(0.1))));
-    for (int step = 0; step < 40; ++step) {
-      if (step == 25) sim.rebuild_neighbours_at_next_evaluation();
-      sim.step(2e-4);
-    }
+    Simulation<2> sim(stirred_box(0.1), make_particles<2>(stirred_box(0.1)));
+    for (int step = 0; step < 60; ++step) sim.step(2e-4);
+    EXPECT_GE(sim.neighbour_builds(), 2) << "a rebuild within the run";
     results.push_back(sim.particles());
   }
   omp_set_num_threads(1);

@@ -35,7 +35,6 @@
 #include <span>
 #include <stdexcept>
 #include <type_traits>
-#include <typeindex>
 #include <vector>
 
 #include "core/types.hpp"
@@ -71,6 +70,10 @@ class NeighbourList {
       grid.for_each_stencil_cell_at(positions[static_cast<std::size_t>(a)], cell);
     });
   }
+
+  // Makes refresh() and for_each_pair read `positions` from now on (a list whose candidates
+  // were found at other positions, e.g. those of a checkpoint's last build).
+  void read_positions(std::span<const Vec<Dim>> positions) { positions_ = positions; }
 
   // The pairs within the support at the current positions, from the candidates of the last
   // build (requires keeps_candidates()).
@@ -117,14 +120,12 @@ class NeighbourList {
     const auto i = static_cast<std::size_t>(a - first_);
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
     const std::span<const Pair> pairs = pairs_of_[i];
-    if constexpr (std::is_invocable_v<Fn&, Index, const Vec<Dim>&, Real, const KernelValues&>) {
-      const KernelValues* values = values_of_[i];
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const Pair& q = pairs[k];
-        fn(static_cast<Index>(q.b), Vec<Dim>((xa - positions_[q.b]) + shift_[q.image]), q.r, values[k]);
-      }
-    } else {
-      for (const Pair& q : pairs) fn(static_cast<Index>(q.b), Vec<Dim>((xa - positions_[q.b]) + shift_[q.image]), q.r);
+    constexpr bool with_values = std::is_invocable_v<Fn&, Index, const Vec<Dim>&, Real, const KernelValues&>;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const Pair& q = pairs[k];
+      const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
+      if constexpr (with_values) fn(static_cast<Index>(q.b), r_ab, q.r, values_of_[i][k]);
+      else fn(static_cast<Index>(q.b), r_ab, q.r);
     }
   }
 
@@ -143,7 +144,7 @@ class NeighbourList {
       for (Index a = block.begin; a < block.end; ++a)
         values_of_[static_cast<std::size_t>(a - first_)] = block.values.data() + block.start[static_cast<std::size_t>(a - block.begin)];
     }
-    table_shape_ = typeid(typename K::shape_type);
+    table_shape_ = shape_tag<typename K::shape_type>();
     table_h_ = kernel.h();
     tabulated_ = true;
   }
@@ -151,7 +152,7 @@ class NeighbourList {
   // True when the table holds `kernel`'s values (its shape and h).
   template <class K>
   bool tabulated(const K& kernel) const {
-    return tabulated_ && table_shape_ == std::type_index(typeid(typename K::shape_type)) && table_h_ == kernel.h();
+    return tabulated_ && table_shape_ == shape_tag<typename K::shape_type>() && table_h_ == kernel.h();
   }
 
   Real support() const { return support_; }
@@ -182,6 +183,13 @@ class NeighbourList {
 
  private:
   static constexpr int images = Dim == 2 ? 9 : 27;  // per axis: no shift, +L, -L
+
+  // One address per kernel shape: what tabulated() compares (a pointer, not a type name).
+  template <class Shape>
+  static const void* shape_tag() {
+    static const char tag = 0;
+    return &tag;
+  }
 
   struct Pair {
     Real r;               // |r_ab|
@@ -313,7 +321,7 @@ class NeighbourList {
   std::vector<std::span<const Pair>> pairs_of_;
   std::vector<const KernelValues*> values_of_;
   bool tabulated_ = false;
-  std::type_index table_shape_ = typeid(void);
+  const void* table_shape_ = nullptr;
   Real table_h_ = 0;
 };
 

@@ -261,6 +261,16 @@ double capillary_number(const DropCaseResult& result, double t_from) {
   return result.mu * late_max_speed(result, t_from) / result.sigma;
 }
 
+namespace {
+
+// The time at which y crosses `level` between samples i - 1 and i (linear interpolation).
+double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t i, double level) {
+  const double a = y[i - 1] - level, b = y[i] - level;
+  return t[i - 1] + (t[i] - t[i - 1]) * a / (a - b);
+}
+
+}  // namespace
+
 std::optional<double> period_from_crossings(const std::vector<double>& t, const std::vector<double>& y) {
   if (y.size() < 3) return std::nullopt;
   double mean = 0, lo = y[0], hi = y[0];
@@ -275,8 +285,7 @@ std::optional<double> period_from_crossings(const std::vector<double>& t, const 
     if (side != 0 && now != side) {
       std::size_t j = i;  // the crossing of the mean between the last sample on the old side and this one
       while (j > 0 && (y[j - 1] - mean) * now > 0) --j;
-      const double a = y[j - 1] - mean, b = y[j] - mean;
-      crossings.push_back(t[j - 1] + (t[j] - t[j - 1]) * a / (a - b));
+      crossings.push_back(crossing_time(t, y, j, mean));
     }
     side = now;
   }
@@ -288,7 +297,7 @@ std::optional<double> first_period_about(const std::vector<double>& t, const std
   std::vector<double> crossings;
   for (std::size_t i = 1; i < y.size() && crossings.size() < 2; ++i) {
     const double a = y[i - 1] - level, b = y[i] - level;
-    if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * a / (a - b));
+    if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) crossings.push_back(crossing_time(t, y, i, level));
   }
   if (crossings.size() < 2) return std::nullopt;
   return 2 * (crossings[1] - crossings[0]);
