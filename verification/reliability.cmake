@@ -35,15 +35,11 @@ sphst_reliability(hydrostatic_column restart ${CMAKE_SOURCE_DIR}/scenes/walls/hy
 sphst_reliability(neumann_lens_singularity_free restart ${CMAKE_SOURCE_DIR}/scenes/three_phase/neumann_lens.toml
                   --set time.t_end=0.02 --set output.every=20 --set physics.surface_tension.model=\"singularity_free\")
 
-# A signal's checkpoint falls at a step the uninterrupted run writes none, so with a Verlet skin
-# the restart rebuilds its neighbour list (and re-sorts) where the uninterrupted run does not, and
-# continues equal to round-off only: the interrupt tests run with skin 0 (a rebuild every
-# evaluation), where the restart is bitwise at any step. The restart tests above keep the default
-# skin: scheduled checkpoints force the same rebuild in both runs.
-sphst_reliability(rod_sigint interrupt ${ROD_SCENE} --signal INT --set time.t_end=0.2 --set output.every=100
-                  --set discretization.skin=0)
+# A signal's checkpoint falls at a step the uninterrupted run writes none: the restart rebuilds
+# the Verlet lists of the last build from Particles::neighbour_origin, so it is bitwise at any step.
+sphst_reliability(rod_sigint interrupt ${ROD_SCENE} --signal INT --set time.t_end=0.2 --set output.every=100)
 sphst_reliability(sphere_3d_sigterm interrupt ${SPHERE_SCENE} --signal TERM --after-rows 10 --set time.t_end=0.12
-                  --set output.every=50 --set "physics.surface_tension={model=\"csf\", sigma=1.0}" --set discretization.skin=0)
+                  --set output.every=50 --set "physics.surface_tension={model=\"csf\", sigma=1.0}")
 
 sphst_reliability(rod_stress determinism ${ROD_SCENE} --set time.t_end=0.03 --set output.every=20
                   --set "physics.surface_tension={model=\"stress\", sigma=1.0}")

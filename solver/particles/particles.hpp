@@ -31,6 +31,11 @@ struct Particles : NamedArrays<Particles<Dim>> {
   std::vector<Vec<Dim>> position0, velocity0;
   std::vector<Real> density0, internal_energy0;
 
+  // Where each particle stood at the last neighbour-list build (a Verlet skin only, else
+  // empty): the lists' candidates are a function of it, so a checkpoint that holds it lets a
+  // restart rebuild exactly the same lists (run/simulation.hpp).
+  std::vector<Vec<Dim>> neighbour_origin;
+
   // Particles [0, owned) are this process's fluid; [owned, owned + walls) its fixed wall
   // particles (Adami et al. 2012: they carry a pressure, density, velocity, colour and phase
   // extrapolated from the fluid each evaluation, and are never integrated); [owned + walls,
@@ -56,7 +61,7 @@ struct Particles : NamedArrays<Particles<Dim>> {
     fn("position", p.position); fn("velocity", p.velocity); fn("mass", p.mass); fn("density", p.density);
     fn("pressure", p.pressure); fn("color", p.color); fn("phase", p.phase); fn("id", p.id);
     fn("internal_energy", p.internal_energy); fn("position0", p.position0); fn("velocity0", p.velocity0);
-    fn("density0", p.density0); fn("internal_energy0", p.internal_energy0);
+    fn("density0", p.density0); fn("internal_energy0", p.internal_energy0); fn("neighbour_origin", p.neighbour_origin);
   }
 };
 

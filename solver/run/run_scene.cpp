@@ -132,7 +132,6 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
                           diagnostics_csv.bytes(), pvd.entries()};
       const std::filesystem::path name = checkpoint_file_name(step);
       sim.timers().time("checkpoint", [&] { write_checkpoint(options.out_dir / name, now, sim.particles(), sim.rates()); });
-      sim.rebuild_neighbours_at_next_evaluation();  // as the run restarted from it will: bitwise the same
       summary.last_checkpoint = name.string();
     };
     auto next_time_step = [&] {

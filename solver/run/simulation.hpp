@@ -53,6 +53,7 @@ class Simulation {
     allocate_state();
     restore(particles_, rates_);
     sort_walls();  // the saved walls are in this order already: the sort only rebuilds their grid
+    if (uses_skin()) resume_neighbour_lists();
   }
 
   const Particles<Dim>& particles() const { return particles_; }
@@ -64,9 +65,6 @@ class Simulation {
   const Domain<Dim>& domain() const { return domain_; }
   // The neighbour lists built so far (each build sorts the particles by cell).
   Index neighbour_builds() const { return neighbour_builds_; }
-  // Makes the next evaluation rebuild the neighbour lists: a checkpoint calls it, so that a run
-  // restarted from the checkpoint (whose first evaluation builds them) continues bitwise.
-  void rebuild_neighbours_at_next_evaluation() { rebuild_ = true; }
 
   // The stability limits at the current state (docs/formulation.md §5).
   std::array<TimeStepLimit, 4> time_step_limits(Real max_speed) const {
@@ -114,16 +112,19 @@ class Simulation {
 
   // True when a rebuild is due: no skin, a forced rebuild, or some owned particle has moved by
   // (nearly) half the skin since the last build. The slack covers the round-off of the pair
-  // vectors the lists compare: a few units in the last place of the largest coordinate.
+  // vectors the lists compare: a few units in the last place of the largest coordinate (bounded
+  // by the sum over axes of the domain's largest |bound|).
   bool neighbour_lists_are_stale() const {
-    if (rebuild_ || !neighbours_.keeps_candidates()) return true;
-    const Real slack = 16 * std::numeric_limits<Real>::epsilon() * coordinate_scale_;
+    if (!built_ || !uses_skin()) return true;
+    Real coordinate_scale = neighbours_.reach();  // bounds |x| in the domain, plus the reach
+    for (int k = 0; k < Dim; ++k) coordinate_scale += std::max(std::abs(domain_.min[k]), std::abs(domain_.max[k]));
+    const Real slack = 16 * std::numeric_limits<Real>::epsilon() * coordinate_scale;
     const Real half_skin = Real(0.5) * (neighbours_.reach() - neighbours_.support()) - slack;
     Real max_d2 = 0;  // a max reduction: the same for any thread count
     const auto& x = particles_.position;
 #pragma omp parallel for schedule(static) reduction(max : max_d2)
     for (Index a = 0; a < particles_.owned; ++a)
-      max_d2 = std::max(max_d2, (x[static_cast<std::size_t>(a)] - built_at_[static_cast<std::size_t>(a)]).squaredNorm());
+      max_d2 = std::max(max_d2, (x[static_cast<std::size_t>(a)] - particles_.neighbour_origin[static_cast<std::size_t>(a)]).squaredNorm());
     return !(max_d2 < half_skin * half_skin);  // a non-finite position rebuilds too
   }
 
@@ -140,10 +141,36 @@ class Simulation {
       neighbours_.build(grid_, p.position, p.owned, walls, model_.support());
       if (walls) wall_neighbours_.build_for_points(grid_, p.position, p.owned, p.walls, model_.support());
     });
-    if (neighbours_.keeps_candidates()) built_at_.assign(p.position.begin(), p.position.begin() + p.owned);  // the sorted ones
-    rebuild_ = false;
+    if (uses_skin()) std::copy(p.position.begin(), p.position.end(), p.neighbour_origin.begin());  // walls included
+    built_ = true;
     ++neighbour_builds_;
   }
+
+  // A restart's lists: the candidates of the checkpointed run's last build, found again at the
+  // positions of that build (Particles::neighbour_origin, in whose cell order the particles
+  // still are: the sort is the identity), then refreshed at the current positions. The run
+  // continues bitwise as if it had not stopped, whatever step the checkpoint was written at.
+  void resume_neighbour_lists() {
+    auto& p = particles_;
+    timers_.time("grid_build", [&] {
+      reorder_.apply(p, grid_.build(std::span<const Vec<Dim>>(p.neighbour_origin.data(), static_cast<std::size_t>(p.owned))));
+    });
+    const std::span<const Vec<Dim>> origin(p.neighbour_origin);  // after the reorder, which may swap the arrays
+    timers_.time("neighbour_list", [&] {
+      neighbours_.build(grid_, origin, p.owned, p.walls > 0 ? &wall_grid_ : nullptr, model_.support());
+      neighbours_.read_positions(p.position);
+      neighbours_.refresh();
+      if (p.walls > 0) {
+        wall_neighbours_.build_for_points(grid_, origin, p.owned, p.walls, model_.support());
+        wall_neighbours_.read_positions(p.position);
+        wall_neighbours_.refresh();
+      }
+    });
+    built_ = true;
+  }
+
+  // Verlet lists (a skin the periodic box leaves room for): the grid reaches beyond the support.
+  bool uses_skin() const { return grid_.support() > model_.support(); }
 
   // The wall particles never move: sorted by cell once, into their own grid.
   void sort_walls() {
@@ -157,11 +184,7 @@ class Simulation {
         domain_(make_domain<Dim>(scene)),
         model_(scene, surface_tension),
         grid_(domain_, neighbour_reach(scene, domain_, model_.support())),
-        wall_grid_(domain_, grid_.support()) {
-    for (int k = 0; k < Dim; ++k)
-      coordinate_scale_ = std::max({coordinate_scale_, std::abs(domain_.min[k]), std::abs(domain_.max[k])});
-    coordinate_scale_ += grid_.support();
-  }
+        wall_grid_(domain_, grid_.support()) {}
 
   // The radius the Verlet lists find candidates within: (1 + skin) x the support, less where a
   // periodic axis is shorter than twice that (at most one image of a particle within the reach).
@@ -181,6 +204,7 @@ class Simulation {
       particles_.velocity0.resize(n);
     }
     if (model_.physics().density == DensityForm::continuity) particles_.density0.resize(n);
+    if (uses_skin()) particles_.neighbour_origin.resize(n);
     if (!particles_.internal_energy.empty() && integrator_ == IntegratorType::pec) particles_.internal_energy0.resize(n);
   }
 
@@ -265,9 +289,7 @@ class Simulation {
   CellGrid<Dim> wall_grid_;  // the wall particles', built once
   NeighbourList<Dim> neighbours_;       // the owned particles' pairs
   NeighbourList<Dim> wall_neighbours_;  // the wall particles' pairs with the owned ones
-  std::vector<Vec<Dim>> built_at_;      // the owned particles' positions at the last build
-  Real coordinate_scale_ = 0;           // the largest coordinate in the domain, plus the reach
-  bool rebuild_ = true;
+  bool built_ = false;                  // the lists exist
   Index neighbour_builds_ = 0;
   Particles<Dim> particles_;
   ParticleReorderer<Dim> reorder_;
