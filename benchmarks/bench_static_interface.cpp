@@ -32,15 +32,18 @@ void BM_TargetStep(benchmark::State& state) {
 }
 BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// range(0): particles wanted (2 nx^2 of them), range(1): threads; cubic.
+// range(0): particles wanted (2 nx^2 of them), range(1): threads, range(2): pair storage (0
+// full, 1 compact); cubic.
 void BM_Scaling(benchmark::State& state) {
   const long nx = 2 * std::lround(std::sqrt(static_cast<double>(state.range(0)) / 8));  // even
   const double dx = 0.5 / static_cast<double>(nx);
-  state.SetLabel("cubic hdx 1.5 csf");
-  run_steps<2>(state, target_scene<2>("cubic", "csf", dx), peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
+  SceneConfig scene = target_scene<2>("cubic", "csf", dx);
+  scene.pair_storage = state.range(2) == 0 ? PairStorage::full : PairStorage::compact;
+  state.SetLabel(std::string("cubic hdx 1.5 csf ") + (state.range(2) == 0 ? "full" : "compact"));
+  run_steps<2>(state, scene, peer_dt * std::pow(dx / peer_dx, 1.5), static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_Scaling)
-    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}, {0, 1}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);

@@ -3,8 +3,9 @@
 // one warm step (every buffer at its size), then one step of dt per iteration; `dt` is a number
 // or a function of the simulation at its start (e.g. its automatic step).
 // items_per_second = particle-steps per second; the counters us_STAGE are the step's own stage
-// timers (run/stage_timers.hpp) in microseconds per step. `after(sim, steps_per_build)` may
-// add counters of its own (steps_per_build: timed steps per neighbour-list build).
+// timers (run/stage_timers.hpp) in microseconds per step; the fluid's neighbour list is
+// described by pairs and candidates per particle, its bytes (its buffers' capacity) per
+// particle and per pair, and the timed steps per list build.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -18,8 +19,8 @@
 
 namespace sphst {
 
-template <int Dim, class Dt, class After>
-void run_steps(benchmark::State& state, const SceneConfig& scene, const Dt& dt_of, int threads, After&& after) {
+template <int Dim, class Dt>
+void run_steps(benchmark::State& state, const SceneConfig& scene, const Dt& dt_of, int threads) {
   omp_set_num_threads(threads);
   Simulation<Dim> sim(scene, make_particles<Dim>(scene));
   Real dt = 0;
@@ -33,13 +34,14 @@ void run_steps(benchmark::State& state, const SceneConfig& scene, const Dt& dt_o
   state.counters["particles"] = static_cast<double>(sim.particles().owned);
   for (const auto& [stage, seconds] : sim.timers().seconds())
     state.counters["us_" + stage] = (seconds - before.at(stage)) * 1e6 / static_cast<double>(state.iterations());
-  after(sim, static_cast<double>(state.iterations()) /
-                 static_cast<double>(std::max<Index>(1, sim.neighbour_builds() - builds_before)));
-}
-
-template <int Dim>
-void run_steps(benchmark::State& state, const SceneConfig& scene, Real dt, int threads) {
-  run_steps<Dim>(state, scene, dt, threads, [](const Simulation<Dim>&, double) {});
+  const auto n = static_cast<double>(sim.particles().owned);
+  const auto& list = sim.neighbours();
+  state.counters["pairs_per_particle"] = static_cast<double>(list.size()) / n;
+  state.counters["candidates_per_particle"] = static_cast<double>(list.candidates()) / n;
+  state.counters["list_bytes_per_particle"] = static_cast<double>(list.bytes()) / n;
+  state.counters["list_bytes_per_pair"] = static_cast<double>(list.bytes()) / static_cast<double>(list.size());
+  state.counters["steps_per_build"] = static_cast<double>(state.iterations()) /
+                                      static_cast<double>(std::max<Index>(1, sim.neighbour_builds() - builds_before));
 }
 
 }  // namespace sphst

@@ -119,6 +119,7 @@ TEST_F(SceneTest, FlatInterfaceReadsIntoConfig) {
   EXPECT_EQ(config.kernel, KernelType::quintic);
   EXPECT_EQ(config.hdx, 1.5);
   EXPECT_DOUBLE_EQ(config.h(), 0.015);
+  EXPECT_EQ(config.pair_storage, PairStorage::full);  // the default
   ASSERT_EQ(config.phases.size(), 2u);
   EXPECT_EQ(config.phases[0].name, "outer");
   EXPECT_EQ(config.phases[1].name, "inner");
@@ -536,7 +537,8 @@ TEST_F(SceneTest, PhysicsKeyErrors) {
   expect_error(replaced(flat_interface, "dt = \"auto\"", "dt = \"auto\"\nintegrator = \"euler\""), "time.integrator",
                "expected one of \"pec\", \"verlet\", got \"euler\"");
   expect_error(replaced(flat_interface, "dt = \"auto\"", "dt = \"auto\"\nblowup_ke_factor = 0.5"),
-               "time.blowup_ke_factor", "must be > 1 (got 0.5)");
+               "time.blowup_ke_factor", "must be > 1 (got 0.5)");  expect_error(replaced(flat_interface, "hdx = 1.5", "hdx = 1.5\npair_storage = \"small\""), "discretization.pair_storage",
+               "expected one of \"full\", \"compact\", got \"small\"");
 }
 
 TEST_F(SceneTest, SurfaceTensionKeys) {

@@ -3,7 +3,8 @@
 // exactly the brute-force pairs within the support, periodic images included; in a run it holds
 // them at every step, rebuilding when a particle is fast enough to need it and only then; runs
 // on 1 and 2 threads are bitwise the same; a skin of 0 rebuilds at every evaluation. The kernel
-// table (NeighbourList::tabulate) changes no bit of any rate.
+// table (NeighbourList::tabulate) changes no bit of any rate, and neither does the compact pair
+// storage (PairStorage::compact), which holds the same pairs.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -58,9 +59,9 @@ void expect_pairs_of(Index a, const NeighbourList<Dim>& list, std::span<const Ve
 // Random particles in a box (periodic or open) sorted by a grid of reach 1.25 x support; every
 // particle then moves by up to just under half the skin in a random direction, without being
 // wrapped (some leave the periodic box, as between a run's rebuilds); the refreshed list is the
-// brute force's, on 1 and 2 threads.
+// brute force's, on 1 and 2 threads, in either pair storage.
 template <int Dim>
-void check_refresh_after_moves(bool periodic, unsigned seed) {
+void check_refresh_after_moves(bool periodic, unsigned seed, PairStorage storage) {
   const Real L = 1, support = 0.16, reach = 1.25 * support, skin = reach - support;
   Domain<Dim> domain;
   for (int k = 0; k < Dim; ++k) {
@@ -81,7 +82,7 @@ void check_refresh_after_moves(bool periodic, unsigned seed) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     std::vector<Vec<Dim>> moved = sorted;
-    NeighbourList<Dim> list;
+    NeighbourList<Dim> list(storage);
     list.build(grid, moved, n, nullptr, support);
     ASSERT_TRUE(list.keeps_candidates());
     ASSERT_GE(list.candidates(), list.size());
@@ -97,13 +98,17 @@ void check_refresh_after_moves(bool periodic, unsigned seed) {
 }
 
 TEST(VerletList, RefreshAfterMovesWithinHalfTheSkinHoldsEveryPair2D) {
-  check_refresh_after_moves<2>(true, 1);
-  check_refresh_after_moves<2>(false, 2);
+  for (PairStorage storage : {PairStorage::full, PairStorage::compact}) {
+    check_refresh_after_moves<2>(true, 1, storage);
+    check_refresh_after_moves<2>(false, 2, storage);
+  }
 }
 
 TEST(VerletList, RefreshAfterMovesWithinHalfTheSkinHoldsEveryPair3D) {
-  check_refresh_after_moves<3>(true, 3);
-  check_refresh_after_moves<3>(false, 4);
+  for (PairStorage storage : {PairStorage::full, PairStorage::compact}) {
+    check_refresh_after_moves<3>(true, 3, storage);
+    check_refresh_after_moves<3>(false, 4, storage);
+  }
 }
 
 TEST(VerletList, RefreshWithoutASkinIsRefused) {
@@ -135,7 +140,8 @@ Particles<2> with_a_fast_particle(Particles<2> p) {
 
 TEST(VerletList, HoldsEveryPairAtEveryStepOfARunAndRebuildsOnlyWhenNeeded) {
   for (bool fast : {false, true}) {
-    const SceneConfig scene = stirred_box(0.1);
+    SceneConfig scene = stirred_box(0.1);
+    scene.pair_storage = fast ? PairStorage::compact : PairStorage::full;
     Particles<2> p = make_particles<2>(scene);
     if (fast) p = with_a_fast_particle(std::move(p));
     Simulation<2> sim(scene, std::move(p));
@@ -194,10 +200,64 @@ TEST(VerletList, RunIsBitwiseTheSameOnOneAndTwoThreads) {
   }
 }
 
+// The stirred box with every flow sweep switched on (Morris viscosity, continuity density, XSPH,
+// the thermal energy) and a surface-tension model, all stages at the flow's h.
+SceneConfig every_sweep_box(SurfaceTensionModel st, Real skin) {
+  SceneConfig scene = stirred_box(skin);
+  scene.phases = {{"light", 1.0, 10.0, 0.01}, {"heavy", 2.0, 10.0, 0.02}};
+  scene.physics.viscosity = ViscosityModel::morris;
+  scene.physics.density = DensityForm::continuity;
+  scene.physics.xsph = 0.3;
+  scene.physics.thermal_energy = true;
+  scene.physics.surface_tension = {st, 1.0, false};
+  scene.interface.hdx_normal = scene.interface.hdx_curvature = scene.hdx;
+  return scene;
+}
+
 template <class T>
 void expect_bitwise_equal(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
   ASSERT_EQ(a.size(), b.size()) << what;
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i] == b[i]) << what << " differs at particle " << i;
+}
+
+// The compact storage lists the same pairs in the same order with bitwise the same r (it
+// recomputes r from the same r_ab) and keeps no kernel table: a run with every flow sweep and
+// each surface-tension model is bitwise the run with full storage, with the Verlet list (and its
+// rebuilds, forced by a fast particle) and without a skin, on 2 threads.
+TEST(CompactPairStorage, RunIsBitwiseTheRunWithFullStorage) {
+  omp_set_num_threads(2);
+  for (SurfaceTensionModel st : {SurfaceTensionModel::csf, SurfaceTensionModel::stress, SurfaceTensionModel::singularity_free})
+    for (Real skin : {0.0, 0.1}) {
+      std::vector<Particles<2>> results;
+      for (PairStorage storage : {PairStorage::full, PairStorage::compact}) {
+        SceneConfig scene = every_sweep_box(st, skin);
+        scene.pair_storage = storage;
+        Simulation<2> sim(scene, with_a_fast_particle(make_particles<2>(scene)));
+        for (int step = 0; step < 20; ++step) sim.step(1e-4);
+        EXPECT_GE(sim.neighbour_builds(), 2);
+        EXPECT_EQ(sim.neighbours().storage(), storage);
+        results.push_back(sim.particles());
+      }
+      expect_bitwise_equal(results[0].id, results[1].id, "id");
+      expect_bitwise_equal(results[0].position, results[1].position, "position");
+      expect_bitwise_equal(results[0].velocity, results[1].velocity, "velocity");
+      expect_bitwise_equal(results[0].density, results[1].density, "density");
+    }
+  omp_set_num_threads(1);
+}
+
+TEST(CompactPairStorage, KeepsNoKernelTable) {
+  Domain<2> domain;
+  domain.max = Vec<2>(1, 1);
+  CellGrid<2> grid(domain, 0.2);
+  std::vector<Vec<2>> x = {Vec<2>(0.1, 0.1), Vec<2>(0.2, 0.1)};
+  grid.build(x);
+  NeighbourList<2> list(PairStorage::compact);
+  list.build(grid, x, 2);
+  const Kernel<QuinticSpline, 2> kernel(0.2 / 3);
+  list.tabulate(kernel);
+  EXPECT_FALSE(list.tabulated(kernel));
+  EXPECT_EQ(list.size(), 4);  // (0, 0), (0, 1), (1, 0), (1, 1)
 }
 
 // Every rate and interface field of an evaluation that reads W and grad W from the kernel table
@@ -206,14 +266,7 @@ void expect_bitwise_equal(const std::vector<T>& a, const std::vector<T>& b, cons
 // on a moved state (after steps with list reuse). A table of another h is not used.
 TEST(KernelTable, EvaluationIsBitwiseTheSameWithAndWithoutTheTable) {
   for (SurfaceTensionModel st : {SurfaceTensionModel::csf, SurfaceTensionModel::stress, SurfaceTensionModel::singularity_free}) {
-    SceneConfig scene = stirred_box(0.1);
-    scene.phases = {{"light", 1.0, 10.0, 0.01}, {"heavy", 2.0, 10.0, 0.02}};
-    scene.physics.viscosity = ViscosityModel::morris;
-    scene.physics.density = DensityForm::continuity;
-    scene.physics.xsph = 0.3;
-    scene.physics.thermal_energy = true;
-    scene.physics.surface_tension = {st, 1.0, false};
-    scene.interface.hdx_normal = scene.interface.hdx_curvature = scene.hdx;
+    const SceneConfig scene = every_sweep_box(st, 0.1);
     Simulation<2> sim(scene, make_particles<2>(scene));
     for (int step = 0; step < 5; ++step) sim.step(1e-4);
     const FluidModel<2> model(scene);

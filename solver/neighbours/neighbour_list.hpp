@@ -2,9 +2,10 @@
 // The neighbour pairs of one evaluation, swept by every stage, for a range of query particles:
 // the owned fluid particles (their pairs with every particle of the grid, and of the walls' grid
 // if any), or the wall particles (their pairs with the fluid's grid). A pair holds b, |r_ab| and
-// the periodic image of its stencil cell (16 bytes in double); r_ab = (x_a - x_b) + s is
-// recomputed from the positions, which are small and in cache, as the grid computes it, rather
-// than streamed from the list: the sweeps read half the bytes.
+// the periodic image of its stencil cell (16 bytes in double; or b and the image only, 4 bytes,
+// in the compact storage below); r_ab = (x_a - x_b) + s is recomputed from the positions, which
+// are small and in cache, as the grid computes it, rather than streamed from the list: the
+// sweeps read half the bytes.
 //
 // Verlet list with a skin: when the grid was built for a reach larger than the pair support
 // (support + skin), build() keeps every candidate within the reach (b and its image, 4 bytes)
@@ -26,6 +27,11 @@
 // (16 bytes a pair), so that the sweeps with that kernel read them instead of evaluating it in
 // every sweep (for_each_kernel_pair, interface/gather.hpp): bitwise the values they would
 // compute. A build or refresh clears it.
+//
+// Compact storage (PairStorage::compact): a pair is only b and its image (4 bytes, as a
+// candidate) and every sweep recomputes r = sqrt(r2) from the same r_ab, bitwise the stored r,
+// and evaluates its kernel (no table): a quarter of the bytes per pair and no table, for runs
+// that memory limits; every sweep pays for its kernel (measured: reports/results/speed/).
 #include <omp.h>
 
 #include <algorithm>
@@ -39,12 +45,15 @@
 
 #include "core/types.hpp"
 #include "neighbours/cell_grid.hpp"
+#include "neighbours/pair_storage.hpp"
 
 namespace sphst {
 
 template <int Dim>
 class NeighbourList {
  public:
+  explicit NeighbourList(PairStorage storage = PairStorage::full) : storage_(storage) {}
+
   // The pairs of particles 0 .. owned-1 with every particle the grid holds, within `support`
   // (at most the grid's support, its default); the grid must have been built on these positions
   // (and the particles reordered by it). With `walls`, also their pairs with the particles of
@@ -80,28 +89,12 @@ class NeighbourList {
   void refresh() {
     if (!keeps_candidates())
       throw std::logic_error("NeighbourList::refresh: the list was built without a skin (rebuild it instead)");
-    const Real s2 = support_ * support_;
     tabulated_ = false;
 #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < blocks_.size(); ++t) {
       Block& block = blocks_[t];
-      std::size_t count = 0;
-      for (Index a = block.begin; a < block.end; ++a) {
-        const std::size_t i = static_cast<std::size_t>(a - block.begin);
-        block.start[i] = count;
-        const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
-        Pair* out = block.pairs.data() + count;  // room for every candidate since the build
-        for (std::size_t c = block.candidate_start[i]; c < block.candidate_start[i + 1]; ++c) {
-          const Candidate q = block.candidates[c];
-          const std::uint32_t b = q.b(), image = q.image();
-          const Vec<Dim> r_ab = (xa - positions_[b]) + shift_[image];
-          const Real r2 = r_ab.squaredNorm();
-          *out = Pair{r2, b, image};
-          out += r2 < s2;
-        }
-        count = finish_pairs(block.pairs, count, static_cast<std::size_t>(out - block.pairs.data()));
-      }
-      block.start.back() = block.count = count;
+      if (storage_ == PairStorage::compact) refresh_block(block, block.codes, [](Real, Candidate q) { return q; });
+      else refresh_block(block, block.pairs, full_pair);
       point_at_pairs(block);
     }
   }
@@ -119,24 +112,37 @@ class NeighbourList {
   void for_each_pair(Index a, Fn&& fn) const {
     const auto i = static_cast<std::size_t>(a - first_);
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
-    const std::span<const Pair> pairs = pairs_of_[i];
     constexpr bool with_values = std::is_invocable_v<Fn&, Index, const Vec<Dim>&, Real, const KernelValues&>;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const Pair& q = pairs[k];
-      const Vec<Dim> r_ab = (xa - positions_[q.b]) + shift_[q.image];
-      if constexpr (with_values) fn(static_cast<Index>(q.b), r_ab, q.r, values_of_[i][k]);
-      else fn(static_cast<Index>(q.b), r_ab, q.r);
+    if constexpr (with_values) {
+      const std::span<const Pair> pairs = pairs_of_[i];
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const Pair& q = pairs[k];
+        fn(static_cast<Index>(q.b), Vec<Dim>((xa - positions_[q.b]) + shift_[q.image]), q.r, values_of_[i][k]);
+      }
+    } else {
+      // One call site for both storages: fn, usually a sweep's whole pair term, is inlined once.
+      const bool compact = storage_ == PairStorage::compact;
+      const std::size_t n = compact ? codes_of_[i].size() : pairs_of_[i].size();
+      const Pair* pairs = compact ? nullptr : pairs_of_[i].data();
+      const Candidate* codes = compact ? codes_of_[i].data() : nullptr;
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t b = compact ? codes[k].b() : pairs[k].b, image = compact ? codes[k].image() : pairs[k].image;
+        const Vec<Dim> r_ab = (xa - positions_[b]) + shift_[image];
+        fn(static_cast<Index>(b), r_ab, compact ? std::sqrt(r_ab.squaredNorm()) : pairs[k].r);
+      }
     }
   }
 
   // Stores W and F of `kernel` at every pair's r (see the header comment).
+  // A compact list keeps no table: tabulated() stays false.
   template <class K>
   void tabulate(const K& kernel) {
+    if (storage_ == PairStorage::compact) return;
     values_of_.resize(pairs_of_.size());
 #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < blocks_.size(); ++t) {
       Block& block = blocks_[t];
-      if (block.values.size() < block.count) block.values.resize(block.count + block.count / 8);  // room to vary
+      grow_to(block.values, block.count);
       for (std::size_t k = 0; k < block.count; ++k) {
         const Real r = block.pairs[k].r;
         block.values[k] = KernelValues{kernel.W(r), kernel.F(r)};
@@ -155,6 +161,7 @@ class NeighbourList {
     return tabulated_ && table_shape_ == shape_tag<typename K::shape_type>() && table_h_ == kernel.h();
   }
 
+  PairStorage storage() const { return storage_; }
   Real support() const { return support_; }
   // The radius the candidates were found within: support() plus the skin.
   Real reach() const { return reach_; }
@@ -173,9 +180,10 @@ class NeighbourList {
   }
   // The bytes the list holds (its buffers' capacity), for the memory report.
   std::size_t bytes() const {
-    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>) + values_of_.capacity() * sizeof(KernelValues*);
+    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>) + codes_of_.capacity() * sizeof(std::span<const Candidate>) +
+                    values_of_.capacity() * sizeof(KernelValues*);
     for (const Block& block : blocks_)
-      n += block.pairs.capacity() * sizeof(Pair) + block.candidates.capacity() * sizeof(Candidate) +
+      n += block.pairs.capacity() * sizeof(Pair) + (block.candidates.capacity() + block.codes.capacity()) * sizeof(Candidate) +
            block.values.capacity() * sizeof(KernelValues) +
            (block.start.capacity() + block.candidate_start.capacity()) * sizeof(std::size_t);
     return n;
@@ -206,7 +214,8 @@ class NeighbourList {
 
   struct alignas(64) Block {  // one per thread, on its own cache lines
     Index begin = 0, end = 0;      // its query particles
-    std::vector<Pair> pairs;       // pairs[0 .. count-1] are the block's; the rest is room
+    std::vector<Pair> pairs;       // full storage: pairs[0 .. count-1] are the block's; the rest is room
+    std::vector<Candidate> codes;  // compact storage: the same, as b and image only
     std::size_t count = 0;
     std::vector<std::size_t> start;  // a's pairs are pairs[start[a - begin] ..]
     std::vector<Candidate> candidates;
@@ -239,7 +248,8 @@ class NeighbourList {
         const Real L = grid.domain().length(k);
         shift_[static_cast<std::size_t>(image)][k] = code % 3 == 0 ? Real(0) : code % 3 == 1 ? L : -L;
       }
-    pairs_of_.resize(static_cast<std::size_t>(count));
+    if (storage_ == PairStorage::compact) codes_of_.resize(static_cast<std::size_t>(count));
+    else pairs_of_.resize(static_cast<std::size_t>(count));
 #pragma omp parallel
     {
       const int threads = omp_get_num_threads(), t = omp_get_thread_num();
@@ -254,30 +264,23 @@ class NeighbourList {
         std::size_t n = 0;
         for (Index a = block.begin; a < block.end; ++a) {
           block.candidate_start[static_cast<std::size_t>(a - block.begin)] = n;
-          n = append_within(a, reach_, block.candidates, n, stencils, [](Real, std::uint32_t b, std::uint32_t image) {
-            return Candidate{b | image << Candidate::b_bits};
-          });
+          n = append_within(a, reach_, block.candidates, n, stencils, [](Real, Candidate q) { return q; });
         }
         block.candidate_start.back() = n;
-        if (block.pairs.size() < n) block.pairs.resize(n);  // refresh() writes at most every candidate
       } else {
         block.candidates.clear();
         block.candidate_start.clear();
-        std::size_t n = 0;
-        for (Index a = block.begin; a < block.end; ++a) {
-          block.start[static_cast<std::size_t>(a - block.begin)] = n;
-          const std::size_t kept = append_within(a, reach_, block.pairs, n, stencils,
-                                                 [](Real r2, std::uint32_t b, std::uint32_t image) { return Pair{r2, b, image}; });
-          n = finish_pairs(block.pairs, n, kept);
-        }
-        block.start.back() = block.count = n;
+        if (storage_ == PairStorage::compact)
+          list_block(block, block.codes, stencils, [](Real, Candidate q) { return q; });
+        else
+          list_block(block, block.pairs, stencils, full_pair);
         point_at_pairs(block);  // pointers only once the buffer stops growing
       }
     }
     if (keeps_candidates()) refresh();
   }
 
-  // Writes make(r2, b, image) for every candidate b of query a within `radius` from out[count]
+  // Writes make(r2, candidate) for every candidate b of query a within `radius` from out[count]
   // on (growing the buffer when a cell's candidates might not fit) and returns the new end.
   template <class Out, class Stencils, class Make>
   std::size_t append_within(Index a, Real radius, std::vector<Out>& out, std::size_t count, Stencils& stencils,
@@ -285,13 +288,13 @@ class NeighbourList {
     const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
     const Real r2_max = radius * radius;
     stencils(a, [&](Index begin, Index end, const Vec<Dim>& s) {
-      if (out.size() < count + static_cast<std::size_t>(end - begin)) out.resize(2 * (count + static_cast<std::size_t>(end - begin)));
-      const std::uint32_t image = image_of(s);
+      grow_to(out, count + static_cast<std::size_t>(end - begin));
+      const std::uint32_t image = image_of(s) << Candidate::b_bits;
       Out* next = out.data() + count;
       for (Index b = begin; b < end; ++b) {
         const Vec<Dim> r_ab = (xa - positions_[static_cast<std::size_t>(b)]) + s;
         const Real r2 = r_ab.squaredNorm();
-        *next = make(r2, static_cast<std::uint32_t>(b), image);
+        *next = make(r2, Candidate{static_cast<std::uint32_t>(b) | image});
         next += r2 < r2_max;
       }
       count = static_cast<std::size_t>(next - out.data());
@@ -299,17 +302,69 @@ class NeighbourList {
     return count;
   }
 
-  // The pairs [first, end) hold r2 in place of r: takes the roots and returns end.
-  static std::size_t finish_pairs(std::vector<Pair>& pairs, std::size_t first, std::size_t end) {
-    for (std::size_t i = first; i < end; ++i) pairs[i].r = std::sqrt(pairs[i].r);
+  // Without a skin: the pairs of each query of the block, straight from the grid's cells.
+  template <class Out, class Stencils, class Make>
+  void list_block(Block& block, std::vector<Out>& out, Stencils& stencils, Make&& make) const {
+    std::size_t n = 0;
+    for (Index a = block.begin; a < block.end; ++a) {
+      block.start[static_cast<std::size_t>(a - block.begin)] = n;
+      const std::size_t kept = append_within(a, reach_, out, n, stencils, make);
+      n = finish_pairs(out, n, kept);
+    }
+    block.start.back() = block.count = n;
+  }
+
+  // With a skin: the pairs of each query of the block within the support, from its candidates.
+  template <class Out, class Make>
+  void refresh_block(Block& block, std::vector<Out>& out, Make&& make) const {
+    const Real s2 = support_ * support_;
+    std::size_t count = 0;
+    for (Index a = block.begin; a < block.end; ++a) {
+      const std::size_t i = static_cast<std::size_t>(a - block.begin);
+      block.start[i] = count;
+      const Vec<Dim> xa = positions_[static_cast<std::size_t>(a)];
+      grow_to(out, count + (block.candidate_start[i + 1] - block.candidate_start[i]));  // room for every candidate of a
+      Out* next = out.data() + count;
+      for (std::size_t c = block.candidate_start[i]; c < block.candidate_start[i + 1]; ++c) {
+        const Candidate q = block.candidates[c];
+        const Vec<Dim> r_ab = (xa - positions_[q.b()]) + shift_[q.image()];
+        const Real r2 = r_ab.squaredNorm();
+        *next = make(r2, q);
+        next += r2 < s2;
+      }
+      count = finish_pairs(out, count, static_cast<std::size_t>(next - out.data()));
+    }
+    block.start.back() = block.count = count;
+  }
+
+  // A full-storage pair (r2 in place of r until finish_pairs).
+  static Pair full_pair(Real r2, Candidate q) { return Pair{r2, q.b(), q.image()}; }
+
+  // Grows a buffer to at least n entries, with an eighth to spare: the lists grow a little as
+  // particles move, so a warm build or refresh rarely allocates, and the spare room is what
+  // the list holds beyond its entries.
+  template <class T>
+  static void grow_to(std::vector<T>& buffer, std::size_t n) {
+    if (buffer.size() >= n) return;
+    buffer.reserve(n + n / 8);  // exactly: a resize alone would double the capacity
+    buffer.resize(n + n / 8);
+  }
+
+  // The pairs [first, end) of full storage hold r2 in place of r: takes the roots and returns
+  // end (compact storage holds no r).
+  template <class Out>
+  static std::size_t finish_pairs(std::vector<Out>& pairs, std::size_t first, std::size_t end) {
+    if constexpr (std::is_same_v<Out, Pair>)
+      for (std::size_t i = first; i < end; ++i) pairs[i].r = std::sqrt(pairs[i].r);
     return end;
   }
 
   void point_at_pairs(const Block& block) {
     for (Index a = block.begin; a < block.end; ++a) {
-      const std::size_t i = static_cast<std::size_t>(a - block.begin);
-      pairs_of_[static_cast<std::size_t>(a - first_)] =
-          std::span<const Pair>(block.pairs.data() + block.start[i], block.start[i + 1] - block.start[i]);
+      const std::size_t i = static_cast<std::size_t>(a - block.begin), q = static_cast<std::size_t>(a - first_);
+      const std::size_t begin = block.start[i], size = block.start[i + 1] - block.start[i];
+      if (storage_ == PairStorage::compact) codes_of_[q] = std::span<const Candidate>(block.codes.data() + begin, size);
+      else pairs_of_[q] = std::span<const Pair>(block.pairs.data() + begin, size);
     }
   }
 
@@ -318,7 +373,9 @@ class NeighbourList {
   std::span<const Vec<Dim>> positions_;
   std::array<Vec<Dim>, images> shift_{};
   std::vector<Block> blocks_;
-  std::vector<std::span<const Pair>> pairs_of_;
+  PairStorage storage_;
+  std::vector<std::span<const Pair>> pairs_of_;          // full storage: the pairs of each query
+  std::vector<std::span<const Candidate>> codes_of_;     // compact storage: the same
   std::vector<const KernelValues*> values_of_;
   bool tabulated_ = false;
   const void* table_shape_ = nullptr;

@@ -184,7 +184,8 @@ class Simulation {
         domain_(make_domain<Dim>(scene)),
         model_(scene, surface_tension),
         grid_(domain_, neighbour_reach(scene, domain_, model_.support())),
-        wall_grid_(domain_, grid_.support()) {}
+        wall_grid_(domain_, grid_.support()),
+        neighbours_(scene.pair_storage) {}
 
   // The radius the Verlet lists find candidates within: (1 + skin) x the support, less where a
   // periodic axis is shorter than twice that (at most one image of a particle within the reach).

@@ -34,6 +34,8 @@ void read_discretization(SceneDocument& doc, SceneConfig& config) {
   }
   config.hdx = positive(doc, "discretization.hdx");
   config.skin = non_negative(doc, "discretization.skin", config.skin);
+  config.pair_storage = choice<PairStorage>(doc, "discretization.pair_storage",
+                                            {{"full", PairStorage::full}, {"compact", PairStorage::compact}}, "full");
 }
 
 void read_phases(SceneDocument& doc, SceneConfig& config) {

@@ -10,6 +10,7 @@
 
 #include "core/types.hpp"
 #include "kernels/kernel_type.hpp"
+#include "neighbours/pair_storage.hpp"
 #include "scene/interface_config.hpp"
 #include "scene/physics_config.hpp"
 #include "scene/scene_document.hpp"
@@ -73,6 +74,8 @@ struct SceneConfig {
   // (1 + skin) x the support and the list is rebuilt once a particle has moved by half the
   // margin; 0 rebuilds it every evaluation.
   Real skin = 0.1;
+  // How the fluid's neighbour list stores its pairs (neighbours/pair_storage.hpp).
+  PairStorage pair_storage = PairStorage::full;
 
   std::vector<PhaseConfig> phases;  // [[phase]], at least one
 
