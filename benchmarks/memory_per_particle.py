@@ -13,7 +13,7 @@ that run's alone), divided by the particles. The configurations are the speed is
       bench_static_interface) at about 1e6 particles;
 each with pair_storage "full" and "compact" and skin 0 and the default 0.1.
 The list alone: the bench_sphere_3d and bench_static_interface counters list_bytes_per_particle,
-list_bytes_per_pair and pairs_per_particle (their buffers' capacity, see
+list_bytes_per_pair and pairs_per_particle (NeighbourList::bytes, see
 benchmarks/step_benchmark.hpp) at 30 across in 3D and 1e4 particles in 2D.
 Writes OUT.json (every number, with the commit, date and machine) and OUT.md (the table).
 """
@@ -90,7 +90,7 @@ def markdown(result):
     for name, runs in result["runs"].items():
         for r in runs:
             lines.append(f"| {name} | {r['particles']} | {r['storage']} | {r['skin']} | {r['bytes_per_particle']:.0f} |")
-    lines += ["", "The neighbour list alone (the default skin; its buffers' capacity):", "",
+    lines += ["", "The neighbour list alone (the default skin; NeighbourList::bytes, its buffers' sizes):", "",
               "| dimension | pair storage | pairs per particle | candidates per particle | list bytes per particle | "
               "list bytes per pair |", "|---|---|---:|---:|---:|---:|"]
     for key, c in result["lists"].items():

@@ -4,7 +4,7 @@
 // or a function of the simulation at its start (e.g. its automatic step).
 // items_per_second = particle-steps per second; the counters us_STAGE are the step's own stage
 // timers (run/stage_timers.hpp) in microseconds per step; the fluid's neighbour list is
-// described by pairs and candidates per particle, its bytes (its buffers' capacity) per
+// described by pairs and candidates per particle, its bytes (NeighbourList::bytes) per
 // particle and per pair, and the timed steps per list build.
 #include <benchmark/benchmark.h>
 #include <omp.h>

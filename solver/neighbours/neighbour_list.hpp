@@ -178,14 +178,14 @@ class NeighbourList {
     for (const Block& block : blocks_) n += static_cast<Index>(block.candidate_start.empty() ? 0 : block.candidate_start.back());
     return n;
   }
-  // The bytes the list holds (its buffers' capacity), for the memory report.
+  // The bytes the list holds, for the memory report: its buffers' sizes (a buffer's capacity
+  // beyond its size is never written, so never resident).
   std::size_t bytes() const {
-    std::size_t n = pairs_of_.capacity() * sizeof(std::span<const Pair>) + codes_of_.capacity() * sizeof(std::span<const Candidate>) +
-                    values_of_.capacity() * sizeof(KernelValues*);
+    std::size_t n = pairs_of_.size() * sizeof(std::span<const Pair>) + codes_of_.size() * sizeof(std::span<const Candidate>) +
+                    values_of_.size() * sizeof(KernelValues*);
     for (const Block& block : blocks_)
-      n += block.pairs.capacity() * sizeof(Pair) + (block.candidates.capacity() + block.codes.capacity()) * sizeof(Candidate) +
-           block.values.capacity() * sizeof(KernelValues) +
-           (block.start.capacity() + block.candidate_start.capacity()) * sizeof(std::size_t);
+      n += block.pairs.size() * sizeof(Pair) + (block.candidates.size() + block.codes.size()) * sizeof(Candidate) +
+           block.values.size() * sizeof(KernelValues) + (block.start.size() + block.candidate_start.size()) * sizeof(std::size_t);
     return n;
   }
 
@@ -345,9 +345,7 @@ class NeighbourList {
   // the list holds beyond its entries.
   template <class T>
   static void grow_to(std::vector<T>& buffer, std::size_t n) {
-    if (buffer.size() >= n) return;
-    buffer.reserve(n + n / 8);  // exactly: a resize alone would double the capacity
-    buffer.resize(n + n / 8);
+    if (buffer.size() < n) buffer.resize(n + n / 8);
   }
 
   // The pairs [first, end) of full storage hold r2 in place of r: takes the roots and returns
