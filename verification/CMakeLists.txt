@@ -40,7 +40,7 @@ foreach(precision IN LISTS SPHST_PRECISIONS)
 endforeach()
 
 # A library of verification cases (the ctest gates and the study programs share it): its folder's
-# headers and the shared verification headers (case_loop.hpp, case_scene.hpp) public, the source
+# headers and the shared verification header case_scene.hpp public, the source
 # path private. sphst_case_library(TARGET FOLDER [SUFFIX _f32] SOURCES...): SUFFIX links the
 # core of that precision.
 function(sphst_case_library target folder)

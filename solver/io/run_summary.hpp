@@ -9,15 +9,9 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "run/blow_up.hpp"
 
 namespace sphst {
-
-struct BlowUp {
-  Index step = 0;
-  Real time = 0;
-  Index particle = -1;  // original id
-  std::string reason;
-};
 
 struct RunSummary {
   Index particles = 0;

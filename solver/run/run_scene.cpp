@@ -15,13 +15,13 @@
 #include "io/checkpoint.hpp"
 #include "io/diagnostics_csv.hpp"
 #include "io/vtk_output.hpp"
-#include "run/blow_up.hpp"
 #include "run/diagnostics.hpp"
 #include "run/fixed_time_step.hpp"
 #include "run/interrupt.hpp"
 #include "run/output_folder.hpp"
 #include "run/progress.hpp"
 #include "run/simulation.hpp"
+#include "run/time_loop.hpp"
 #include "setup/make_particles.hpp"
 
 namespace sphst {
@@ -134,32 +134,26 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
       sim.timers().time("checkpoint", [&] { write_checkpoint(options.out_dir / name, now, sim.particles(), sim.rates()); });
       summary.last_checkpoint = name.string();
     };
-    auto next_time_step = [&] {
-      return scene.dt ? *scene.dt : smallest_limit(sim.time_step_limits(diagnostics.max_speed)).dt;
-    };
-    const Real c_max = sim.model().max_sound_speed();
-    Real dt = next_time_step();
     if (!checkpoint) {
-      diagnostics_csv.append(step, t, dt, diagnostics);
+      diagnostics_csv.append(step, t, time_step(sim, scene.dt, diagnostics.max_speed), diagnostics);
       write_particles();
       diagnostics_csv.flush();
     }
 
     const StopOnSignal stop;
-    const Real t_stop = scene.t_end * (1 - 1e-12);  // t accumulates round-off
-    while (t < t_stop) {
-      dt = std::min(next_time_step(), scene.t_end - t);
-      sim.step(dt);
-      t += dt;
-      ++step;
-      sim.timers().time("diagnostics", [&] { diagnostics = sim.diagnostics(); });
-      if (const auto bad = blow_up_reason(diagnostics, cursor.initial_kinetic_energy, scene.time.blowup_ke_factor, c_max)) {
-        summary.blow_up = BlowUp{step, t, bad->first, bad->second};
-        break;
-      }
+    const TimeLoop loop{.t_end = scene.t_end,
+                        .blowup_ke_factor = scene.time.blowup_ke_factor,
+                        .fixed_dt = scene.dt,
+                        .start_step = cursor.step,
+                        .start_t = cursor.t,
+                        .initial_kinetic_energy = cursor.initial_kinetic_energy};
+    const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+      step = s.step;
+      t = s.t;
+      if (s.blow_up) return LoopControl::stop;  // no output of a blown-up state
       const int signal = stop.signal();
-      const bool final = !(t < t_stop) || signal != 0;  // the last step, or the one a signal ends
-      if (step % scene.diagnostics_every == 0 || final) diagnostics_csv.append(step, t, dt, diagnostics);
+      const bool final = s.at_end || signal != 0;  // the last step, or the one a signal ends
+      if (step % scene.diagnostics_every == 0 || final) diagnostics_csv.append(step, t, s.dt, s.diagnostics);
       if (step % scene.output_every == 0 || final) {
         write_particles();
         diagnostics_csv.flush();
@@ -168,10 +162,12 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
       if (checkpoint_step || signal != 0) write_checkpoint_now();
       if (signal != 0) {
         summary.interrupted_by = signal_name(signal);
-        break;
+        return LoopControl::stop;
       }
       progress.update(step, t);
-    }
+      return LoopControl::go_on;
+    });
+    summary.blow_up = end.blow_up;
     diagnostics_csv.flush();
     progress.finish(step, t);
   } catch (const std::exception& error) {

@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "case_loop.hpp"
 #include "case_scene.hpp"
 #include "run/fixed_time_step.hpp"
+#include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -75,14 +75,13 @@ CapillaryWaveResult run_capillary_wave(const CapillaryWaveConfig& config) {
   };
   const auto start = std::chrono::steady_clock::now();
   sample(0, sim.diagnostics());
-  const cases::LoopEnd end = cases::run_case_loop(
-      sim, scene.t_end, scene.time.blowup_ke_factor, {}, [&](Real t, long step, const Diagnostics& d, bool last) {
-        if (step % config.record_every == 0 || last) sample(t, d);
-      },
-      scene.dt);
-  result.steps = end.steps;
+  const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = scene.dt};
+  const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+    if (s.step % config.record_every == 0 || s.last()) sample(s.t, s.diagnostics);
+  });
+  result.steps = end.step;
   result.blown_up = end.blow_up.has_value();
-  result.blow_up_reason = end.blow_up.value_or("");
+  result.blow_up_reason = end.blow_up ? end.blow_up->reason : "";
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "case_loop.hpp"
 #include "case_scene.hpp"
 #include "kernels/kernel.hpp"
+#include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 
@@ -69,12 +69,12 @@ ColumnResult run_hydrostatic_column(Real dx, Real t_end, int record_every) {
   r.energy0 = d0.total_energy();
   const auto start = std::chrono::steady_clock::now();
   r.samples.push_back({0, d0.max_speed, max_pressure_error(sim.particles(), r)});
-  const cases::LoopEnd end = cases::run_case_loop(
-      sim, scene.t_end, scene.time.blowup_ke_factor, {}, [&](Real t, long step, const Diagnostics& d, bool last) {
-        if (step % record_every == 0 || last) r.samples.push_back({t, d.max_speed, max_pressure_error(sim.particles(), r)});
-      });
-  r.steps = end.steps;
-  r.blow_up = end.blow_up.value_or("");
+  const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor};
+  const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+    if (s.step % record_every == 0 || s.last()) r.samples.push_back({s.t, s.diagnostics.max_speed, max_pressure_error(sim.particles(), r)});
+  });
+  r.steps = end.step;
+  r.blow_up = end.blow_up ? end.blow_up->reason : "";
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Diagnostics d = sim.diagnostics();
   r.mass_change = d.mass - d0.mass;

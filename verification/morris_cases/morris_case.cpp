@@ -8,9 +8,9 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "case_loop.hpp"
 #include "case_scene.hpp"
 #include "run/fixed_time_step.hpp"
+#include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "setup/scene_domain.hpp"
@@ -206,16 +206,15 @@ DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& sc
   const Vec<Dim> center = nominal_center<Dim>(scene);
   const auto start = std::chrono::steady_clock::now();
   result.samples.push_back(measure(sim, domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
-  const cases::LoopEnd end = cases::run_case_loop(
-      sim, scene.t_end, scene.time.blowup_ke_factor, {}, [&](Real t, long step, const Diagnostics& d, bool last) {
-        if (step % config.record_every == 0 || last)
-          result.samples.push_back(measure(sim, domain, d, t, center, result.radius, result.support, result.dx));
-      },
-      scene.dt);
-  result.steps = end.steps;
+  const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = scene.dt};
+  const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+    if (s.step % config.record_every == 0 || s.last())
+      result.samples.push_back(measure(sim, domain, s.diagnostics, s.t, center, result.radius, result.support, result.dx));
+  });
+  result.steps = end.step;
   result.blown_up = end.blow_up.has_value();
-  result.blow_up_reason = end.blow_up.value_or("");
-  result.blow_up_particle = end.blow_up_particle;
+  result.blow_up_reason = end.blow_up ? end.blow_up->reason : "";
+  result.blow_up_particle = end.blow_up ? end.blow_up->particle : -1;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

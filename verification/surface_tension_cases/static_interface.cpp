@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "case_loop.hpp"
 #include "case_scene.hpp"
 #include "run/simulation.hpp"
+#include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -80,14 +80,15 @@ StaticInterfaceResult run_static_interface(const StaticInterfaceConfig& config) 
   const auto start = std::chrono::steady_clock::now();
   const Diagnostics d0 = sim.diagnostics();
   record(0, d0);
-  const cases::LoopEnd end = cases::run_case_loop(
-      sim, config.t_end, scene.time.blowup_ke_factor, {config.t_gate}, [&](Real t, long step, const Diagnostics& d, bool last) {
-        if (t == config.t_gate) result.log10_ke_growth_at_gate = std::log10(d.kinetic_energy) - std::log10(d0.kinetic_energy);
-        if (step % config.record_every == 0 || last) record(t, d);
-      });
-  result.steps = end.steps;
+  const Real gate[] = {config.t_gate};
+  const TimeLoop loop{.t_end = config.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .stops = gate};
+  const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+    if (s.t == config.t_gate) result.log10_ke_growth_at_gate = std::log10(s.diagnostics.kinetic_energy) - std::log10(d0.kinetic_energy);
+    if (s.step % config.record_every == 0 || s.last()) record(s.t, s.diagnostics);
+  });
+  result.steps = end.step;
   result.blown_up = end.blow_up.has_value();
-  result.blow_up_reason = end.blow_up.value_or("");
+  result.blow_up_reason = end.blow_up ? end.blow_up->reason : "";
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -9,8 +9,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "case_loop.hpp"
 #include "case_scene.hpp"
+#include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -213,14 +213,14 @@ LensResult run_lens(const LensConfig& config) {
   };
   const auto start = std::chrono::steady_clock::now();
   sample(0, sim.diagnostics());
-  const cases::LoopEnd end = cases::run_case_loop(sim, scene.t_end, scene.time.blowup_ke_factor, {},
-                                                  [&](Real t, long step, const Diagnostics& d, bool last) {
-                                                    if (step % config.record_every == 0 || last) sample(t, d);
-                                                  });
+  const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor};
+  const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
+    if (s.step % config.record_every == 0 || s.last()) sample(s.t, s.diagnostics);
+  });
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  result.steps = end.steps;
+  result.steps = end.step;
   result.blown_up = end.blow_up.has_value();
-  result.blow_up_reason = end.blow_up.value_or("");
+  result.blow_up_reason = end.blow_up ? end.blow_up->reason : "";
   result.lens_volume = lens_volume();
   const Particles<2>& p = sim.particles();
   const double box_x = scene.domain_max[0] - scene.domain_min[0];
