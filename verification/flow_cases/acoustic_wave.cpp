@@ -5,6 +5,7 @@
 
 #include "lattice_dispersion.hpp"
 #include "run/simulation.hpp"
+#include "run/time_loop.hpp"
 #include "setup/make_particles.hpp"
 
 namespace sphst::flow_cases {
@@ -42,17 +43,16 @@ AcousticResult run_acoustic_wave(int n, KernelType kernel_type, double hdx) {
     }
     return num / den;
   };
-  // Zero crossings of A(t) by linear interpolation; they are T/2 apart.
+  // Zero crossings of A(t) by linear interpolation; they are T/2 apart (four in two periods).
   std::vector<Real> crossings;
-  Real t = 0, previous = amplitude();
-  const Real t_end = 2 / c;
-  while (t < t_end) {
-    sim.step(result.dt);
-    t += result.dt;
+  crossings.reserve(8);
+  Real previous = amplitude();
+  const TimeLoop loop{.t_end = 2 / c, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = result.dt};
+  run_time_loop(sim, loop, [&](const StepReport& s) {
     const Real current = amplitude();
-    if ((previous > 0) != (current > 0)) crossings.push_back(t - result.dt * current / (current - previous));
+    if ((previous > 0) != (current > 0)) crossings.push_back(s.t - s.dt * current / (current - previous));
     previous = current;
-  }
+  });
   const Real half_period = (crossings.back() - crossings.front()) / static_cast<Real>(crossings.size() - 1);
   result.measured_speed_ratio = (std::numbers::pi / half_period) / (c * k);
   return result;

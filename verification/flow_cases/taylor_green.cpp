@@ -7,6 +7,7 @@
 
 #include "lattice_dispersion.hpp"
 #include "run/simulation.hpp"
+#include "run/time_loop.hpp"
 #include "setup/make_particles.hpp"
 
 namespace sphst::flow_cases {
@@ -43,16 +44,15 @@ TaylorGreenResult run_taylor_green(int n, KernelType kernel_type, double hdx) {
   result.lattice_rate = -4 * std::log(1 - 0.5 * lambda * result.dt) / result.dt;
 
   std::vector<double> t{0}, ln_ke{std::log(sim.diagnostics().kinetic_energy)};
+  const auto samples = static_cast<std::size_t>(std::ceil(t_end / result.dt)) + 2;  // the steps, t = 0 and a round-off step
+  t.reserve(samples);
+  ln_ke.reserve(samples);
   const auto start = std::chrono::steady_clock::now();
-  Real time = 0;
-  while (time < t_end * (1 - 1e-12)) {
-    const Real dt = std::min(result.dt, t_end - time);
-    sim.step(dt);
-    time += dt;
-    ++result.steps;
-    t.push_back(time);
-    ln_ke.push_back(std::log(sim.diagnostics().kinetic_energy));
-  }
+  const TimeLoop loop{.t_end = t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = result.dt};
+  result.steps = run_time_loop(sim, loop, [&](const StepReport& s) {
+                   t.push_back(s.t);
+                   ln_ke.push_back(std::log(s.diagnostics.kinetic_energy));
+                 }).step;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.particle_steps_per_second = static_cast<double>(result.steps) * n * n / seconds;
 
