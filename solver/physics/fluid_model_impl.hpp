@@ -1,7 +1,9 @@
 #pragma once
 // Definitions of FluidModel<Dim>, instantiated once per dimension (fluid_model_2d.cpp,
 // fluid_model_3d.cpp). The force sweep is templated on kernel, pressure form, viscosity model
-// and density form: the scene's run-time choices are dispatched once per evaluation.
+// and density form: the scene's run-time choices are dispatched once per evaluation. The sweeps
+// take the neighbour search as a template parameter (a NeighbourList in the solver, anything
+// for_each_kernel_pair of interface/gather.hpp visits in a test).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,8 +35,8 @@ struct ForceInputs {
 };
 
 // The fused pressure + viscosity (+ continuity) sweep: one gather loop over neighbour pairs.
-template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, int Dim>
-void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
+template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, class Neighbours, int Dim>
+void force_sweep(const Kernel& kernel, const Neighbours& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
   const Particles<Dim>& p = in.p;
   const std::span<const Vec<Dim>> positions(p.position);
   const Real eta2 = 0.01 * in.h * in.h;
@@ -75,8 +77,8 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
   });
 }
 
-template <ParticleVolume Volume, class Kernel, int Dim>
-void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, Particles<Dim>& p) {
+template <ParticleVolume Volume, class Kernel, class Neighbours, int Dim>
+void density_summation_sweep(const Kernel& kernel, const Neighbours& neighbours, Particles<Dim>& p) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const Real m_a = p.mass[static_cast<std::size_t>(a)];
     Real rho = 0;
@@ -90,8 +92,8 @@ void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& nei
   });
 }
 
-template <class Kernel, int Dim>
-void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
+template <class Kernel, class Neighbours, int Dim>
+void xsph_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> dv = Vec<Dim>::Zero();
@@ -103,8 +105,8 @@ void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, cons
   });
 }
 
-template <class Kernel, int Dim>
-void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Rates<Dim>& out) {
+template <class Kernel, class Neighbours, int Dim>
+void thermal_energy_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Real du = 0;
@@ -121,8 +123,8 @@ void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighb
 // Particle-shifting velocity (pair_terms.hpp) from the concentration gradient and, in the same
 // loop, the phase-difference normal sum_b V_b [phase_b != phase_a] grad W_ab, reliable where
 // |n| h > eps.
-template <class Kernel, int Dim>
-void shifting_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real A, Real h, Real dx,
+template <class Kernel, class Neighbours, int Dim>
+void shifting_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Real A, Real h, Real dx,
                     Real reliable_eps, Rates<Dim>& out) {
   const Real W_dx = kernel.W(dx);
   for_each_owned_particle(p.owned, [&](Index a) {

@@ -8,8 +8,8 @@
 
 namespace sphst {
 
-template <int Dim>
-void add_csf_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration) {
+template <int Dim, class Neighbours = NeighbourList<Dim>>
+void add_csf_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Vec<Dim>> acceleration) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   for_each_owned_particle(p.owned, [&](Index a) {

@@ -19,8 +19,8 @@
 
 namespace sphst {
 
-template <int Dim>
-void singularity_free_force_pressure(const SurfaceTensionInputs<Dim>& in, std::span<Real> pressure) {
+template <int Dim, class Neighbours = NeighbourList<Dim>>
+void singularity_free_force_pressure(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Real> pressure) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   for_each_owned_particle(p.owned, [&](Index a) {
@@ -29,8 +29,8 @@ void singularity_free_force_pressure(const SurfaceTensionInputs<Dim>& in, std::s
   });
 }
 
-template <int Dim>
-void add_singularity_free_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration) {
+template <int Dim, class Neighbours = NeighbourList<Dim>>
+void add_singularity_free_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Vec<Dim>> acceleration) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {

@@ -16,8 +16,8 @@
 
 namespace sphst {
 
-template <int Dim>
-void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration) {
+template <int Dim, class Neighbours = NeighbourList<Dim>>
+void add_stress_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Vec<Dim>> acceleration) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   Real offset = 0;  // max delta_s over the particles (a fixed-order reduction)

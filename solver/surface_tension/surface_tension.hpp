@@ -17,11 +17,13 @@
 
 namespace sphst {
 
-// What every model reads.
-template <int Dim>
+// What every model reads: the neighbour search is the solver's NeighbourList, or in a test
+// anything the sweeps of interface/gather.hpp visit (the model functions are templates over it;
+// the registry holds their NeighbourList instances).
+template <int Dim, class Neighbours = NeighbourList<Dim>>
 struct SurfaceTensionInputs {
   const Particles<Dim>& particles;
-  const NeighbourList<Dim>& neighbours;
+  const Neighbours& neighbours;
   const InterfaceFields<Dim>& geometry;
   const SceneConfig& scene;
   Real sigma;
