@@ -39,13 +39,15 @@ constexpr int warm_steps = 100;
 template <int Dim>
 struct StageState {
   SceneConfig scene;
+  EvaluationContext context;
   Particles<Dim> p;
   CellGrid<Dim> grid;
   NeighbourList<Dim> neighbours;
   Rates<Dim> rates;
 
   StageState(const char* kernel, const char* model, int threads)
-      : scene(target_scene<Dim>(kernel, model, Dim == 2 ? 0.01 : 0.02)), grid(make_domain<Dim>(scene), FluidModel<Dim>(scene).support()) {
+      : scene(target_scene<Dim>(kernel, model, Dim == 2 ? 0.01 : 0.02)), context(make_evaluation_context(scene)),
+        grid(make_domain<Dim>(scene), context.support) {
     omp_set_num_threads(threads);
     Simulation<Dim> sim(scene, make_particles<Dim>(scene));
     for (int step = 0; step < warm_steps; ++step) sim.step(Real(1.649e-4));  // the peer's fixed dt (issue 7)
@@ -80,7 +82,7 @@ void run_stage(Stage stage, StageState<Dim>& s, const K& kernel, ParticleReorder
     }
     case Stage::surface_tension: {
       const SurfaceTensionModelEntry<Dim>& model = surface_tension_model<Dim>(s.scene.physics.surface_tension.model);
-      const SurfaceTensionInputs<Dim> in{s.p, s.neighbours, g, s.scene, s.scene.physics.surface_tension.sigma};
+      const SurfaceTensionInputs<Dim> in{s.p, s.neighbours, g, s.scene, s.context, s.context.sigma};
       if (model.force_pressure) model.force_pressure(in, s.rates.force_pressure);
       return model.add_acceleration(in, s.rates.acceleration);
     }

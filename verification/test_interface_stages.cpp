@@ -169,15 +169,16 @@ TEST(InterfaceScene, SceneEntryPointDispatchesTheScenesChoices) {
   scene.interface.hdx_normal = 1.3;
   scene.interface.hdx_curvature = 1.8;
   const Kernel<CubicSpline, 2> kn(1.3 * scene.dx), kc(1.8 * scene.dx);
-  EXPECT_EQ(normal_stage_h(scene), kn.h());
-  EXPECT_EQ(curvature_stage_h(scene), kc.h());
-  EXPECT_EQ(interface_support(scene), kc.support());
+  const EvaluationContext context = make_evaluation_context(scene);
+  EXPECT_EQ(context.normal.h, kn.h());
+  EXPECT_EQ(context.curvature.h, kc.h());
+  EXPECT_EQ(context.interface_support, kc.support());
 
   Particles<2> p = study::arrange_particles(*shape, scene.dx, jittered);
-  CellGrid<2> grid(shape->domain(), interface_support(scene));
+  CellGrid<2> grid(shape->domain(), context.interface_support);
   ParticleReorderer<2>().apply(p, grid.build(p.position));
   InterfaceFields<2> from_scene, templated;
-  compute_interface_geometry(scene, p, grid, from_scene);
+  compute_interface_geometry(context, scene.interface, p, grid, from_scene);
   compute_interface_geometry(p, grid, kn, kc, scene.interface, templated);
   EXPECT_TRUE(bitwise_equal(from_scene.normal, templated.normal));
   EXPECT_TRUE(bitwise_equal(from_scene.kappa, templated.kappa));
@@ -190,7 +191,7 @@ TEST(InterfaceScene, SceneEntryPointDispatchesTheScenesChoices) {
   EXPECT_GT(reliable, 0);
 
   CellGrid<2> small(shape->domain(), kn.support());  // never built: the refusal comes before any sweep
-  EXPECT_THROW(compute_interface_geometry(scene, p, small, from_scene), std::invalid_argument);
+  EXPECT_THROW(compute_interface_geometry(context, scene.interface, p, small, from_scene), std::invalid_argument);
 }
 
 // geometry.csv: the documented header, one row per particle in id order with 12 columns, and the

@@ -89,7 +89,7 @@ TEST(StaticInterfaceGate, NoGateConfigurationBlowsUpOrGainsEnergyBeyondItsBound)
 // The CSF force of the registry with sigma scaled: a broken force built through the library API.
 template <int Numerator, int Denominator>
 void scaled_csf(const SurfaceTensionInputs<2>& in, std::span<Vec<2>> acceleration) {
-  const SurfaceTensionInputs<2> scaled{in.particles, in.neighbours, in.geometry, in.scene,
+  const SurfaceTensionInputs<2> scaled{in.particles, in.neighbours, in.geometry, in.scene, in.context,
                                        in.sigma * Numerator / Denominator};
   surface_tension_model<2>(SurfaceTensionModel::csf).add_acceleration(scaled, acceleration);
 }

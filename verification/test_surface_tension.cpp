@@ -172,9 +172,10 @@ bool upper_half_force_is_2_sigma(const SurfaceTensionModelEntry<2>& model, Real 
   NeighbourList<2> neighbours;
   neighbours.build(grid, sorted.position, sorted.owned);
   InterfaceFields<2> geometry;
-  compute_interface_geometry(scene, sorted, grid, geometry);
+  compute_interface_geometry(sim.model().context(), scene.interface, sorted, grid, geometry);
   std::vector<Vec<2>> acceleration(static_cast<std::size_t>(sorted.size()), Vec<2>::Zero());
-  model.add_acceleration({sorted, neighbours, geometry, scene, factor * scene.physics.surface_tension.sigma}, acceleration);
+  model.add_acceleration({sorted, neighbours, geometry, scene, sim.model().context(), factor * scene.physics.surface_tension.sigma},
+                         acceleration);
   Vec<2> F = Vec<2>::Zero();
   for (std::size_t a = 0; a < acceleration.size(); ++a)
     if (sorted.position[a][1] > drop.center[1]) F += sorted.mass[a] * acceleration[a];
@@ -277,7 +278,7 @@ TEST(SurfaceTension, StressFormTorqueIsTheNeighbourMomentAnisotropy) {
     const Simulation<2> sim = static_drop(scene, drop);
     const auto& p = sim.particles();
     const auto& g = sim.rates().interface;
-    const Kernel<QuinticSpline, 2> kernel(curvature_stage_h(scene));
+    const Kernel<QuinticSpline, 2> kernel(sim.model().context().curvature.h);
     const Domain<2> domain = make_domain<2>(scene);
     CellGrid<2> grid(domain, kernel.support());
     std::vector<Vec<2>> sorted(p.position.begin(), p.position.end());  // positions in this grid's cell order
@@ -336,7 +337,7 @@ TEST(SurfaceTension, CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce) {
       const auto& p = sim.particles();
       const NeighbourList<2>& neighbours = sim.neighbours();  // the simulation's own pairs at this state
       std::vector<Vec<2>> acc(p.position.size(), Vec<2>::Zero());
-      surface_tension_model<2>(model).add_acceleration({p, neighbours, sim.rates().interface, s, 1.0}, acc);
+      surface_tension_model<2>(model).add_acceleration({p, neighbours, sim.rates().interface, s, sim.model().context(), 1.0}, acc);
       Vec<2> F = Vec<2>::Zero();
       Real squares = 0, magnitude = 0;
       const std::span<const Real> pressure = sim.rates().force_pressure.empty() ? std::span<const Real>(p.pressure)

@@ -103,9 +103,11 @@ void check_model(SurfaceTensionModel model, Real hdx_curvature, Model&& add_acce
   const test::BruteForceNeighbours<2> brute{make_domain<2>(scene), sim.model().support()};
   const Real sigma = scene.physics.surface_tension.sigma;
   std::vector<Vec<2>> fast(static_cast<std::size_t>(p.size()), Vec<2>::Zero()), slow = fast;
-  add_acceleration(SurfaceTensionInputs<2>{p, sim.neighbours(), g, scene, sigma}, std::span<Vec<2>>(fast));
-  add_acceleration(SurfaceTensionInputs<2, test::BruteForceNeighbours<2>>{p, brute, g, scene, sigma}, std::span<Vec<2>>(slow));
-  const Kernel<QuinticSpline, 2> kernel(curvature_stage_h(scene));
+  const EvaluationContext& context = sim.model().context();
+  add_acceleration(SurfaceTensionInputs<2>{p, sim.neighbours(), g, scene, context, sigma}, std::span<Vec<2>>(fast));
+  add_acceleration(SurfaceTensionInputs<2, test::BruteForceNeighbours<2>>{p, brute, g, scene, context, sigma},
+                   std::span<Vec<2>>(slow));
+  const Kernel<QuinticSpline, 2> kernel(context.curvature.h);
   Real offset = 0;
   for (Index a = 0; a < p.owned; ++a) offset = std::max(offset, g.normal_magnitude[static_cast<std::size_t>(a)]);
   constexpr Real u = test::unit_roundoff;

@@ -36,10 +36,11 @@ Index write_geometry(const SceneConfig& scene, const std::filesystem::path& csv,
   Particles<Dim> particles = make_particles<Dim>(scene);
   if (std::filesystem::exists(csv) && !overwrite)
     throw std::runtime_error(csv.string() + " exists (pass --overwrite to replace it)");
-  CellGrid<Dim> grid(make_domain<Dim>(scene), interface_support(scene));
+  const EvaluationContext context = make_evaluation_context(scene);
+  CellGrid<Dim> grid(make_domain<Dim>(scene), context.interface_support);
   ParticleReorderer<Dim>().apply(particles, grid.build(particles.position));
   InterfaceFields<Dim> fields;
-  compute_interface_geometry(scene, particles, grid, fields);
+  compute_interface_geometry(context, scene.interface, particles, grid, fields);
   std::filesystem::create_directories(csv.parent_path());
   write_geometry_csv(csv, particles, fields);
   Index reliable = 0;

@@ -15,6 +15,7 @@
 #include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/equation_of_state.hpp"
+#include "physics/evaluation_context.hpp"
 #include "run/stage_timers.hpp"
 #include "scene/scene_config.hpp"
 
@@ -58,9 +59,10 @@ class FluidModel {
 
   const PhysicsConfig& physics() const { return scene_.physics; }
   const EquationOfState& eos() const { return eos_; }
-  Real h() const { return h_; }
-  KernelType kernel() const { return kernel_; }
-  Real support() const { return support_; }
+  // The kernel stages, sigma, reliable_eps and dx, derived once from the scene.
+  const EvaluationContext& context() const { return context_; }
+  Real h() const { return context_.flow.h; }
+  Real support() const { return context_.support; }
   Real max_sound_speed() const { return c_max_; }
   Real max_kinematic_viscosity() const { return nu_max_; }
   bool has_surface_tension() const { return surface_tension_ != nullptr; }
@@ -90,9 +92,9 @@ class FluidModel {
  private:
   SceneConfig scene_;
   const SurfaceTensionModelEntry<Dim>* surface_tension_;  // null without surface tension
+  EvaluationContext context_;
   EquationOfState eos_;
-  KernelType kernel_;
-  Real h_, support_, c_max_ = 0, nu_max_ = 0;
+  Real c_max_ = 0, nu_max_ = 0;
   Vec<Dim> gravity_ = Vec<Dim>::Zero();
   std::vector<Real> mu_, c_;  // per phase
 };

@@ -169,7 +169,7 @@ void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
 
 template <int Dim>
 FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelEntry<Dim>* surface_tension)
-    : scene_(scene), surface_tension_(surface_tension), kernel_(scene.kernel), h_(scene.h()) {
+    : scene_(scene), surface_tension_(surface_tension), context_(make_evaluation_context(scene)) {
   const SurfaceTensionModel named = scene.physics.surface_tension.model;
   if (surface_tension && named == SurfaceTensionModel::none)
     throw std::invalid_argument("a surface-tension model in place of the scene's needs a scene with one (for sigma)");
@@ -185,14 +185,12 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelE
     if (scene_.physics.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
   }
   for (int k = 0; k < Dim; ++k) gravity_[k] = scene.physics.gravity[static_cast<std::size_t>(k)];
-  support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
-  if (has_surface_tension()) support_ = std::max(support_, interface_support(scene));
 }
 
 template <int Dim>
 Real FluidModel<Dim>::capillary_time_step() const {
   if (!has_surface_tension()) return std::numeric_limits<Real>::infinity();
-  return sphst::capillary_time_step(scene_, h_);
+  return sphst::capillary_time_step(scene_, context_.flow.h);
 }
 
 template <int Dim>
@@ -227,7 +225,7 @@ template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
                                StageTimers& timers, const NeighbourList<Dim>* wall_neighbours) const {
   if (p.walls > 0 && !wall_neighbours) throw std::invalid_argument("FluidModel::evaluate: wall particles need their neighbour list");
-  with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
+  with_stage_kernel<Dim>(context_, context_.flow, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] {
         if (scene_.physics.volume == ParticleVolume::mass_over_density)
@@ -237,7 +235,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
       });
     if (has_surface_tension())
       timers.time("interface", [&] {
-        compute_surface_tension_geometry<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface,
+        compute_surface_tension_geometry<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface,
                                               rates.phase_color);
       });
     timers.time("pressure", [&] {
@@ -249,7 +247,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     if (p.walls > 0)
       timers.time("walls", [&] { update_wall_particles(kernel, *wall_neighbours, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
     const auto for_each_st_input = [&](auto&& fn) {
-      for_each_surface_tension_input<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface, fn);
+      for_each_surface_tension_input<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface, fn);
     };
     if (surface_tension_ && surface_tension_->force_pressure)
       timers.time("surface_tension", [&] {
@@ -260,7 +258,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
                                                                           : std::span<const Real>(rates.force_pressure);
-      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha,
+      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, context_.flow.h, scene_.physics.artificial_alpha,
                                               scene_.physics.volume == ParticleVolume::inverse_number_density};
       fluid_detail::with_force_terms(scene_.physics, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
         fluid_detail::force_sweep<P, V, Continuity>(kernel, neighbours, in, rates);
@@ -270,8 +268,8 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     });
     if (scene_.physics.shifting > 0)
       timers.time("shifting", [&] {
-        fluid_detail::shifting_sweep(kernel, neighbours, p, scene_.physics.shifting, h_, scene_.dx,
-                                     scene_.interface.reliable_eps, rates);
+        fluid_detail::shifting_sweep(kernel, neighbours, p, scene_.physics.shifting, context_.flow.h, context_.dx,
+                                     context_.reliable_eps, rates);
       });
     if (surface_tension_)
       timers.time("surface_tension", [&] {

@@ -105,7 +105,7 @@ class Simulation {
     // W and F of the flow kernel at every pair, once: the sweeps with that kernel (and the
     // interface stages when their h is the flow's) read them.
     timers_.time("kernel_table", [&] {
-      with_kernel<Dim>(model_.kernel(), model_.h(), [&](const auto& kernel) { neighbours_.tabulate(kernel); });
+      with_stage_kernel<Dim>(model_.context(), model_.context().flow, [&](const auto& kernel) { neighbours_.tabulate(kernel); });
     });
     model_.evaluate(particles_, neighbours_, rates_, timers_, particles_.walls > 0 ? &wall_neighbours_ : nullptr);
   }

@@ -26,32 +26,32 @@ namespace sphst {
 // particles): `two_phase` from the particles' colour, or, with three or more phases, per_phase[k]
 // from C_k, written into `color` (one value per particle) before phase k's geometry is computed.
 template <int Dim>
-void compute_surface_tension_geometry(const SceneConfig& scene, const Particles<Dim>& p,
+void compute_surface_tension_geometry(const SceneConfig& scene, const EvaluationContext& context, const Particles<Dim>& p,
                                       const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& two_phase,
                                       std::span<InterfaceFields<Dim>> per_phase, std::span<Real> color) {
   if (!scene.physics.surface_tension_phases.multiphase()) {
-    compute_interface_geometry(scene, p, neighbours, two_phase);
+    compute_interface_geometry(context, scene.interface, p, neighbours, two_phase);
     return;
   }
   for (std::size_t k = 0; k < per_phase.size(); ++k) {
     for (std::size_t s = 0; s < static_cast<std::size_t>(p.size()); ++s) color[s] = p.phase[s] == static_cast<std::int32_t>(k) ? 1 : 0;
-    compute_interface_geometry(scene, p, neighbours, per_phase[k], std::span<const Real>(color));
+    compute_interface_geometry(context, scene.interface, p, neighbours, per_phase[k], std::span<const Real>(color));
   }
 }
 
 // fn(inputs) once with the two-phase geometry and sigma, or once per phase k with its geometry
 // and sigma_k.
 template <int Dim, class Fn>
-void for_each_surface_tension_input(const SceneConfig& scene, const Particles<Dim>& p,
+void for_each_surface_tension_input(const SceneConfig& scene, const EvaluationContext& context, const Particles<Dim>& p,
                                     const NeighbourList<Dim>& neighbours, const InterfaceFields<Dim>& two_phase,
                                     std::span<const InterfaceFields<Dim>> per_phase, Fn&& fn) {
   const SurfaceTensionPhases& phases = scene.physics.surface_tension_phases;
   if (!phases.multiphase()) {
-    fn(SurfaceTensionInputs<Dim>{p, neighbours, two_phase, scene, scene.physics.surface_tension.sigma});
+    fn(SurfaceTensionInputs<Dim>{p, neighbours, two_phase, scene, context, context.sigma});
     return;
   }
   for (std::size_t k = 0; k < per_phase.size(); ++k)
-    fn(SurfaceTensionInputs<Dim>{p, neighbours, per_phase[k], scene, phases.phase_sigma[k]});
+    fn(SurfaceTensionInputs<Dim>{p, neighbours, per_phase[k], scene, context, phases.phase_sigma[k]});
 }
 
 // Surface energy: sigma sum_a V_a |n|_a of the two-phase geometry, or sum_k sigma_k sum_a V_a |n_k|_a.

@@ -11,7 +11,7 @@
 // is given (p, or p* after another phase's term with three or more phases), so the terms add up.
 #include "interface/gather.hpp"
 #include "interface/geometry_pairs.hpp"
-#include "interface/interface_geometry.hpp"
+#include "physics/evaluation_context.hpp"
 #include "kernels/kernel.hpp"
 #include "physics/sweep.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -33,7 +33,7 @@ template <int Dim, class Neighbours = NeighbourList<Dim>>
 void add_singularity_free_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Vec<Dim>> acceleration) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
-  with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
+  with_stage_kernel<Dim>(in.context, in.context.curvature, [&](const auto& kernel) {
     gather(
         in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
         [&](Vec<Dim>& grad_kappa, Index a, Index b, const auto& k) {

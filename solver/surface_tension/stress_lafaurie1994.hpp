@@ -9,7 +9,7 @@
 #include <algorithm>
 
 #include "interface/gather.hpp"
-#include "interface/interface_geometry.hpp"
+#include "physics/evaluation_context.hpp"
 #include "kernels/kernel.hpp"
 #include "surface_tension/surface_tension.hpp"
 #include "surface_tension/surface_tension_pairs.hpp"
@@ -26,7 +26,7 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, st
   auto stress_times = [&](std::size_t s, const Vec<Dim>& grad_W) {  // S_s grad_W
     return capillary_stress_times<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset, grad_W);
   };
-  with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
+  with_stage_kernel<Dim>(in.context, in.context.curvature, [&](const auto& kernel) {
     gather(
         in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
         [&](Vec<Dim>& sum, Index a, Index b, const auto& k) {

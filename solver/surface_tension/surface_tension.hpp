@@ -13,6 +13,7 @@
 #include "interface/interface_fields.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
+#include "physics/evaluation_context.hpp"
 #include "scene/scene_config.hpp"
 
 namespace sphst {
@@ -26,6 +27,7 @@ struct SurfaceTensionInputs {
   const Neighbours& neighbours;
   const InterfaceFields<Dim>& geometry;
   const SceneConfig& scene;
+  const EvaluationContext& context;  // the kernel stages (the pair sums use the curvature stage's)
   Real sigma;
 };
 

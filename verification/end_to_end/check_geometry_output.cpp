@@ -35,10 +35,11 @@ template <int Dim>
 void check_geometry(const sphst::SceneConfig& scene, const std::string& csv, double tolerance) {
   using namespace sphst;
   Particles<Dim> p = make_particles<Dim>(scene);
-  CellGrid<Dim> grid(make_domain<Dim>(scene), interface_support(scene));
+  const EvaluationContext context = make_evaluation_context(scene);
+  CellGrid<Dim> grid(make_domain<Dim>(scene), context.interface_support);
   ParticleReorderer<Dim>().apply(p, grid.build(p.position));
   InterfaceFields<Dim> g;
-  compute_interface_geometry(scene, p, grid, g);
+  compute_interface_geometry(context, scene.interface, p, grid, g);
   std::vector<std::size_t> slot_of(static_cast<std::size_t>(p.owned));
   for (Index a = 0; a < p.owned; ++a) slot_of[static_cast<std::size_t>(p.id[static_cast<std::size_t>(a)])] = static_cast<std::size_t>(a);
 
