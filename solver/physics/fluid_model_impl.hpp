@@ -1,7 +1,9 @@
 #pragma once
 // Definitions of FluidModel<Dim>, instantiated once per dimension (fluid_model_2d.cpp,
 // fluid_model_3d.cpp). The force sweep is templated on kernel, pressure form, viscosity model
-// and density form: the scene's run-time choices are dispatched once per evaluation.
+// and density form: the scene's run-time choices are dispatched once per evaluation. The sweeps
+// take the neighbour search as a template parameter (a NeighbourList in the solver, anything
+// for_each_kernel_pair of interface/gather.hpp visits in a test).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,8 +35,8 @@ struct ForceInputs {
 };
 
 // The fused pressure + viscosity (+ continuity) sweep: one gather loop over neighbour pairs.
-template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, int Dim>
-void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
+template <PressureForm P, ViscosityModel V, bool Continuity, class Kernel, class Neighbours, int Dim>
+void force_sweep(const Kernel& kernel, const Neighbours& neighbours, const ForceInputs<Dim>& in, Rates<Dim>& out) {
   const Particles<Dim>& p = in.p;
   const std::span<const Vec<Dim>> positions(p.position);
   const Real eta2 = 0.01 * in.h * in.h;
@@ -75,8 +77,8 @@ void force_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, con
   });
 }
 
-template <ParticleVolume Volume, class Kernel, int Dim>
-void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, Particles<Dim>& p) {
+template <ParticleVolume Volume, class Kernel, class Neighbours, int Dim>
+void density_summation_sweep(const Kernel& kernel, const Neighbours& neighbours, Particles<Dim>& p) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const Real m_a = p.mass[static_cast<std::size_t>(a)];
     Real rho = 0;
@@ -90,8 +92,8 @@ void density_summation_sweep(const Kernel& kernel, const NeighbourList<Dim>& nei
   });
 }
 
-template <class Kernel, int Dim>
-void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
+template <class Kernel, class Neighbours, int Dim>
+void xsph_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Real eps, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Vec<Dim> dv = Vec<Dim>::Zero();
@@ -103,8 +105,8 @@ void xsph_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, cons
   });
 }
 
-template <class Kernel, int Dim>
-void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Rates<Dim>& out) {
+template <class Kernel, class Neighbours, int Dim>
+void thermal_energy_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Rates<Dim>& out) {
   for_each_owned_particle(p.owned, [&](Index a) {
     const auto sa = static_cast<std::size_t>(a);
     Real du = 0;
@@ -121,8 +123,8 @@ void thermal_energy_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighb
 // Particle-shifting velocity (pair_terms.hpp) from the concentration gradient and, in the same
 // loop, the phase-difference normal sum_b V_b [phase_b != phase_a] grad W_ab, reliable where
 // |n| h > eps.
-template <class Kernel, int Dim>
-void shifting_sweep(const Kernel& kernel, const NeighbourList<Dim>& neighbours, const Particles<Dim>& p, Real A, Real h, Real dx,
+template <class Kernel, class Neighbours, int Dim>
+void shifting_sweep(const Kernel& kernel, const Neighbours& neighbours, const Particles<Dim>& p, Real A, Real h, Real dx,
                     Real reliable_eps, Rates<Dim>& out) {
   const Real W_dx = kernel.W(dx);
   for_each_owned_particle(p.owned, [&](Index a) {
@@ -167,7 +169,7 @@ void with_force_terms(const PhysicsConfig& physics, Fn&& fn) {
 
 template <int Dim>
 FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelEntry<Dim>* surface_tension)
-    : scene_(scene), surface_tension_(surface_tension), kernel_(scene.kernel), h_(scene.h()) {
+    : scene_(scene), surface_tension_(surface_tension), context_(make_evaluation_context(scene)) {
   const SurfaceTensionModel named = scene.physics.surface_tension.model;
   if (surface_tension && named == SurfaceTensionModel::none)
     throw std::invalid_argument("a surface-tension model in place of the scene's needs a scene with one (for sigma)");
@@ -183,14 +185,12 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelE
     if (scene_.physics.viscosity == ViscosityModel::morris) nu_max_ = std::max(nu_max_, phase.mu / phase.rho0);
   }
   for (int k = 0; k < Dim; ++k) gravity_[k] = scene.physics.gravity[static_cast<std::size_t>(k)];
-  support_ = with_kernel<Dim>(kernel_, h_, [](const auto& kernel) { return kernel.support(); });
-  if (has_surface_tension()) support_ = std::max(support_, interface_support(scene));
 }
 
 template <int Dim>
 Real FluidModel<Dim>::capillary_time_step() const {
   if (!has_surface_tension()) return std::numeric_limits<Real>::infinity();
-  return sphst::capillary_time_step(scene_, h_);
+  return sphst::capillary_time_step(scene_, context_.flow.h);
 }
 
 template <int Dim>
@@ -225,7 +225,7 @@ template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
                                StageTimers& timers, const NeighbourList<Dim>* wall_neighbours) const {
   if (p.walls > 0 && !wall_neighbours) throw std::invalid_argument("FluidModel::evaluate: wall particles need their neighbour list");
-  with_kernel<Dim>(kernel_, h_, [&](const auto& kernel) {
+  with_stage_kernel<Dim>(context_, context_.flow, [&](const auto& kernel) {
     if (scene_.physics.density == DensityForm::summation)
       timers.time("density", [&] {
         if (scene_.physics.volume == ParticleVolume::mass_over_density)
@@ -235,7 +235,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
       });
     if (has_surface_tension())
       timers.time("interface", [&] {
-        compute_surface_tension_geometry<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface,
+        compute_surface_tension_geometry<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface,
                                               rates.phase_color);
       });
     timers.time("pressure", [&] {
@@ -247,7 +247,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     if (p.walls > 0)
       timers.time("walls", [&] { update_wall_particles(kernel, *wall_neighbours, p, eos_, gravity_, std::pow(scene_.dx, Dim)); });
     const auto for_each_st_input = [&](auto&& fn) {
-      for_each_surface_tension_input<Dim>(scene_, p, neighbours, rates.interface, rates.phase_interface, fn);
+      for_each_surface_tension_input<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface, fn);
     };
     if (surface_tension_ && surface_tension_->force_pressure)
       timers.time("surface_tension", [&] {
@@ -258,7 +258,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     timers.time("forces", [&] {
       const std::span<const Real> pressure = rates.force_pressure.empty() ? std::span<const Real>(p.pressure)
                                                                           : std::span<const Real>(rates.force_pressure);
-      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, h_, scene_.physics.artificial_alpha,
+      const fluid_detail::ForceInputs<Dim> in{p, pressure, mu_, c_, context_.flow.h, scene_.physics.artificial_alpha,
                                               scene_.physics.volume == ParticleVolume::inverse_number_density};
       fluid_detail::with_force_terms(scene_.physics, [&]<PressureForm P, ViscosityModel V, bool Continuity>() {
         fluid_detail::force_sweep<P, V, Continuity>(kernel, neighbours, in, rates);
@@ -268,8 +268,8 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
     });
     if (scene_.physics.shifting > 0)
       timers.time("shifting", [&] {
-        fluid_detail::shifting_sweep(kernel, neighbours, p, scene_.physics.shifting, h_, scene_.dx,
-                                     scene_.interface.reliable_eps, rates);
+        fluid_detail::shifting_sweep(kernel, neighbours, p, scene_.physics.shifting, context_.flow.h, context_.dx,
+                                     context_.reliable_eps, rates);
       });
     if (surface_tension_)
       timers.time("surface_tension", [&] {

@@ -9,15 +9,15 @@
 #include <algorithm>
 
 #include "interface/gather.hpp"
-#include "interface/interface_geometry.hpp"
+#include "physics/evaluation_context.hpp"
 #include "kernels/kernel.hpp"
 #include "surface_tension/surface_tension.hpp"
 #include "surface_tension/surface_tension_pairs.hpp"
 
 namespace sphst {
 
-template <int Dim>
-void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration) {
+template <int Dim, class Neighbours = NeighbourList<Dim>>
+void add_stress_acceleration(const SurfaceTensionInputs<Dim, Neighbours>& in, std::span<Vec<Dim>> acceleration) {
   const Particles<Dim>& p = in.particles;
   const InterfaceFields<Dim>& g = in.geometry;
   Real offset = 0;  // max delta_s over the particles (a fixed-order reduction)
@@ -26,7 +26,7 @@ void add_stress_acceleration(const SurfaceTensionInputs<Dim>& in, std::span<Vec<
   auto stress_times = [&](std::size_t s, const Vec<Dim>& grad_W) {  // S_s grad_W
     return capillary_stress_times<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, offset, grad_W);
   };
-  with_kernel<Dim>(in.scene.kernel, curvature_stage_h(in.scene), [&](const auto& kernel) {
+  with_stage_kernel<Dim>(in.context, in.context.curvature, [&](const auto& kernel) {
     gather(
         in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
         [&](Vec<Dim>& sum, Index a, Index b, const auto& k) {

@@ -13,17 +13,21 @@
 #include "interface/interface_fields.hpp"
 #include "neighbours/neighbour_list.hpp"
 #include "particles/particles.hpp"
+#include "physics/evaluation_context.hpp"
 #include "scene/scene_config.hpp"
 
 namespace sphst {
 
-// What every model reads.
-template <int Dim>
+// What every model reads: the neighbour search is the solver's NeighbourList, or in a test
+// anything the sweeps of interface/gather.hpp visit (the model functions are templates over it;
+// the registry holds their NeighbourList instances).
+template <int Dim, class Neighbours = NeighbourList<Dim>>
 struct SurfaceTensionInputs {
   const Particles<Dim>& particles;
-  const NeighbourList<Dim>& neighbours;
+  const Neighbours& neighbours;
   const InterfaceFields<Dim>& geometry;
   const SceneConfig& scene;
+  const EvaluationContext& context;  // the kernel stages (the pair sums use the curvature stage's)
   Real sigma;
 };
 
