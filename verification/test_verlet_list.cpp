@@ -111,16 +111,24 @@ TEST(VerletList, RefreshAfterMovesWithinHalfTheSkinHoldsEveryPair3D) {
   }
 }
 
-TEST(VerletList, RefreshWithoutASkinIsRefused) {
+// Two particles without a skin, in either storage: every pair listed, no candidates, refresh()
+// refused; only the full storage keeps a kernel table.
+TEST(VerletList, RefreshWithoutASkinIsRefusedAndOnlyFullStorageKeepsATable) {
   Domain<2> domain;
   domain.max = Vec<2>(1, 1);
   CellGrid<2> grid(domain, 0.2);
   std::vector<Vec<2>> x = {Vec<2>(0.1, 0.1), Vec<2>(0.2, 0.1)};
   grid.build(x);
-  NeighbourList<2> list;
-  list.build(grid, x, 2);
-  EXPECT_FALSE(list.keeps_candidates());
-  EXPECT_THROW(list.refresh(), std::logic_error);
+  const Kernel<QuinticSpline, 2> kernel(0.2 / 3);
+  for (PairStorage storage : {PairStorage::full, PairStorage::compact}) {
+    NeighbourList<2> list(storage);
+    list.build(grid, x, 2);
+    EXPECT_EQ(list.size(), 4);  // (0, 0), (0, 1), (1, 0), (1, 1)
+    EXPECT_FALSE(list.keeps_candidates());
+    EXPECT_THROW(list.refresh(), std::logic_error);
+    list.tabulate(kernel);
+    EXPECT_EQ(list.tabulated(kernel), storage == PairStorage::full);
+  }
 }
 
 // A two-phase periodic box with random velocities of speed 1 (Mach 0.1), and one particle 30 x
@@ -244,20 +252,6 @@ TEST(CompactPairStorage, RunIsBitwiseTheRunWithFullStorage) {
       expect_bitwise_equal(results[0].density, results[1].density, "density");
     }
   omp_set_num_threads(1);
-}
-
-TEST(CompactPairStorage, KeepsNoKernelTable) {
-  Domain<2> domain;
-  domain.max = Vec<2>(1, 1);
-  CellGrid<2> grid(domain, 0.2);
-  std::vector<Vec<2>> x = {Vec<2>(0.1, 0.1), Vec<2>(0.2, 0.1)};
-  grid.build(x);
-  NeighbourList<2> list(PairStorage::compact);
-  list.build(grid, x, 2);
-  const Kernel<QuinticSpline, 2> kernel(0.2 / 3);
-  list.tabulate(kernel);
-  EXPECT_FALSE(list.tabulated(kernel));
-  EXPECT_EQ(list.size(), 4);  // (0, 0), (0, 1), (1, 0), (1, 1)
 }
 
 // Every rate and interface field of an evaluation that reads W and grad W from the kernel table
