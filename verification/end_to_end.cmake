@@ -70,6 +70,29 @@ sphst_expect_scene_error(dt_above_sound_limit time.dt "exceeds the sound limit" 
 sphst_expect_scene_error(mu_without_viscosity_model phase.1.mu "needs [physics] viscosity" phase.1.mu=0.05)
 sphst_expect_scene_error(dx_not_tiling discretization.dx "whole number" discretization.dx=0.03)
 
+# A usage error (an unknown option, a missing argument, a bad --threads) is exit code 2 with a
+# message, as a scene error is, and writes nothing: sphst_expect_usage_error(NAME EXPECTED ARG...),
+# %OUT% in an ARG standing for the test's output folder.
+function(sphst_expect_usage_error name regex)
+  set(out ${E2E_DIR}/usage_${name})
+  string(REPLACE "%OUT%" "${out}" args "${ARGN}")
+  add_test(NAME e2e.usage.${name}
+           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> "-DARGS=${args}" "-DEXPECT=${regex}" -DOUT=${out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_usage_error.cmake)
+  set_tests_properties(e2e.usage.${name} PROPERTIES LABELS e2e)
+endfunction()
+sphst_expect_usage_error(no_subcommand "A subcommand is required")
+sphst_expect_usage_error(unknown_option "--bogus" run ${FLAT_SCENE} --out %OUT% --bogus)
+sphst_expect_usage_error(missing_out "--out" run ${FLAT_SCENE})
+sphst_expect_usage_error(zero_threads "must be a whole number of threads, at least 1 (got 0)"
+                         run ${FLAT_SCENE} --out %OUT% --threads 0)
+sphst_expect_usage_error(threads_not_a_number "(got two)" run ${FLAT_SCENE} --out %OUT% --threads two)
+sphst_expect_usage_error(geometry_zero_threads "at least 1 (got 0)" geometry ${FLAT_SCENE} --out %OUT% --threads 0)
+add_test(NAME e2e.usage.version COMMAND sphst --version)
+set_tests_properties(e2e.usage.version PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "^sphst [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ")
+add_test(NAME e2e.usage.help_lists_exit_codes COMMAND sphst run --help)
+set_tests_properties(e2e.usage.help_lists_exit_codes PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "Exit codes: 0 done.*3 the run blew up")
+
 # 1 and 2 OpenMP threads give bitwise identical particle data and diagnostics (issue: speed):
 # the three surface-tension models on the equilibrium rod (Morris viscosity), and the 3D scene.
 function(sphst_thread_identity name scene)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli.hpp"
 #include "interface/geometry_csv.hpp"
 #include "interface/interface_geometry.hpp"
 #include "setup/scene_domain.hpp"
@@ -65,13 +66,13 @@ int run_geometry(const GeometryOptions& options) {
     std::cerr << "sphst: interface geometry with " << reliable << " reliable normals, "
               << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s; wrote "
               << csv.string() << "\n";
-    return 0;
+    return cli::exit_ok;
   } catch (const SceneError& e) {
     std::cerr << "sphst: error in scene: " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   } catch (const std::exception& e) {
     std::cerr << "sphst: error: " << e.what() << "\n";
-    return 1;
+    return cli::exit_error;
   }
 }
 
@@ -86,8 +87,9 @@ void add_geometry_command(CLI::App& app) {
   geometry->add_option("--set", options->overrides,
                        "override a scene key, value in TOML syntax (e.g. 'interface.curvature=\"adami2010\"')");
   geometry->add_option("--threads", options->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::thread_count());
   geometry->add_flag("--overwrite", options->overwrite, "replace an existing DIR/geometry.csv");
+  geometry->footer(std::string(cli::exit_codes) + "\n");
   geometry->callback([options] { throw CLI::RuntimeError(run_geometry(*options)); });
 }
 

@@ -7,8 +7,8 @@
 namespace sphst {
 
 // Registers the subcommand on app. When chosen it runs while app parses and ends the program by
-// throwing CLI::RuntimeError with the exit code (CLI11_PARSE returns it silently): 0 on success,
-// 2 for a scene error (message naming file, key and reason; nothing written), 1 otherwise.
+// throwing CLI::RuntimeError with the exit code (cli::parse returns it): 0 on success, 2 for a
+// scene error (message naming file, key and reason; nothing written), 1 otherwise (app/cli.hpp).
 void add_geometry_command(CLI::App& app);
 
 }  // namespace sphst

@@ -1,5 +1,6 @@
 // The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]
-// [--overwrite] [--restart DIR/checkpoint_NNNNNN.ckpt]`.
+// [--overwrite] [--restart DIR/checkpoint_NNNNNN.ckpt]`, `sphst geometry ...` (app/geometry_command.hpp),
+// `sphst --version`; the exit codes: app/cli.hpp.
 #include <omp.h>
 #include <unistd.h>
 
@@ -9,11 +10,13 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/cli.hpp"
 #include "app/geometry_command.hpp"
 #include "io/checkpoint.hpp"
 #include "run/run_scene.hpp"
 #include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
+#include "sphst/build_info.hpp"
 
 namespace {
 
@@ -25,8 +28,14 @@ int default_threads() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = sphst::cli;
   CLI::App app{"sphst: verification and benchmark suite for surface-tension SPH"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("sphst ") + sphst::build_info::version + " (commit " +
+                                        sphst::build_info::git_commit + ", " + sphst::build_info::build_type + ")");
+  const std::string footer = std::string("Example: sphst run scenes/static_flat_interface.toml --out out/flat "
+                                         "--set time.t_end=0.1\n") + cli::exit_codes + "\n";
+  app.footer(footer);
 
   CLI::App* run = app.add_subcommand("run", "run a scene and write its output folder");
   std::string scene_path, out_dir, restart;
@@ -37,18 +46,19 @@ int main(int argc, char** argv) {
   CLI::Option* out = run->add_option("--out", out_dir, "output folder (with --restart: the checkpoint's folder)");
   run->add_option("--set", overrides, "override a scene key, value in TOML syntax (e.g. discretization.hdx=1.5)");
   run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::thread_count());
   CLI::Option* replace = run->add_flag("--overwrite", overwrite, "replace the contents of a non-empty output folder");
   CLI::Option* resume = run->add_option("--restart", restart, "continue the run from this checkpoint, in its folder")
                             ->check(CLI::ExistingFile)
                             ->excludes(replace);
+  run->footer(footer);
   run->callback([&] {
     if (out->count() == 0 && resume->count() == 0) throw CLI::RequiredError("--out");
   });
 
   sphst::add_geometry_command(app);
 
-  CLI11_PARSE(app, argc, argv);
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
 
   // A file-size limit (RLIMIT_FSIZE) then fails the write with an error instead of killing us.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -70,7 +80,7 @@ int main(int argc, char** argv) {
       std::cerr << "sphst: run blew up at step " << summary.blow_up->step << " (t = " << summary.blow_up->time
                 << "), particle " << summary.blow_up->particle << ": " << summary.blow_up->reason
                 << "; output up to the previous output step is intact in " << out_dir << "\n";
-      return 3;
+      return cli::exit_blow_up;
     }
     if (!summary.interrupted_by.empty()) {
       std::cerr << "sphst: " << summary.interrupted_by << ": stopped at step " << summary.steps << " (t = " << summary.t_end
@@ -79,15 +89,15 @@ int main(int argc, char** argv) {
     }
     std::cerr << "sphst: " << summary.steps << " steps, " << summary.particles << " particles, "
               << summary.wall_seconds << " s; output in " << out_dir << "\n";
-    return 0;
+    return cli::exit_ok;
   } catch (const sphst::SceneError& e) {
     std::cerr << "sphst: error in scene: " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   } catch (const sphst::CheckpointError& e) {
     std::cerr << "sphst: error in checkpoint: " << e.what() << "\n";
-    return 2;
+    return cli::exit_usage;
   } catch (const std::exception& e) {
     std::cerr << "sphst: error: " << e.what() << "\n";
-    return 1;
+    return cli::exit_error;
   }
 }

@@ -1,0 +1,15 @@
+# Runs `sphst ARGS` (a ;-list) and checks that it stops with the usage exit code 2 (app/cli.hpp),
+# prints a message containing EXPECT, and writes nothing into OUT.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${SPHST} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+if(NOT code EQUAL 2)
+  message(FATAL_ERROR "expected exit code 2, got ${code}: ${err}${out}")
+endif()
+string(FIND "${err}${out}" "${EXPECT}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the message does not contain '${EXPECT}': ${err}${out}")
+endif()
+if(EXISTS ${OUT})
+  message(FATAL_ERROR "a usage error created the output folder ${OUT}")
+endif()
+message(STATUS "rejected as expected: ${err}")
