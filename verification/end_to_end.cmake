@@ -90,6 +90,9 @@ sphst_expect_usage_error(threads_not_a_number "(got two)" run ${FLAT_SCENE} --ou
 sphst_expect_usage_error(geometry_zero_threads "at least 1 (got 0)" geometry ${FLAT_SCENE} --out %OUT% --threads 0)
 add_test(NAME e2e.usage.version COMMAND sphst --version)
 set_tests_properties(e2e.usage.version PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "^sphst [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ")
+add_test(NAME e2e.usage.models COMMAND sphst models)
+set_tests_properties(e2e.usage.models PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION
+                     "surface-tension models [^\n]*: csf, stress, singularity_free\nkernels [^\n]*: cubic, quintic, wendland_c2, wendland_c4, gaussian\nnormal forms [^\n]*: raw, difference \\(default difference\\)\ncurvature forms [^\n]*: simple, difference, morris_corrected, adami2010 \\(default morris_corrected\\)")
 add_test(NAME e2e.usage.help_lists_exit_codes COMMAND sphst run --help)
 set_tests_properties(e2e.usage.help_lists_exit_codes PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "Exit codes: 0 done.*3 the run blew up")
 

@@ -1,6 +1,6 @@
 // The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]
 // [--overwrite] [--restart DIR/checkpoint_NNNNNN.ckpt]`, `sphst geometry ...` (app/geometry_command.hpp),
-// `sphst --version`; the exit codes: app/cli.hpp.
+// `sphst models` (app/models_command.hpp), `sphst --version`; the exit codes: app/cli.hpp.
 #include <omp.h>
 #include <unistd.h>
 
@@ -12,6 +12,7 @@
 
 #include "app/cli.hpp"
 #include "app/geometry_command.hpp"
+#include "app/models_command.hpp"
 #include "io/checkpoint.hpp"
 #include "run/run_scene.hpp"
 #include "scene/scene_config.hpp"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   });
 
   sphst::add_geometry_command(app);
+  sphst::add_models_command(app);
 
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
 

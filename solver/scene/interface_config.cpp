@@ -11,14 +11,8 @@ void read_interface_config(SceneDocument& doc, SceneConfig& config) {
   interface.hdx_normal = doc.has("discretization.hdx_normal") ? positive(doc, "discretization.hdx_normal") : config.hdx;
   interface.hdx_curvature =
       doc.has("discretization.hdx_curvature") ? positive(doc, "discretization.hdx_curvature") : config.hdx;
-  interface.normal = choice<NormalForm>(doc, "interface.normal",
-                                        {{"raw", NormalForm::raw}, {"difference", NormalForm::difference}}, "difference");
-  interface.curvature = choice<CurvatureForm>(doc, "interface.curvature",
-                                              {{"simple", CurvatureForm::simple},
-                                               {"difference", CurvatureForm::difference},
-                                               {"morris_corrected", CurvatureForm::morris_corrected},
-                                               {"adami2010", CurvatureForm::adami2010}},
-                                              "morris_corrected");
+  interface.normal = choice<NormalForm>(doc, "interface.normal", normal_form_names, "difference");
+  interface.curvature = choice<CurvatureForm>(doc, "interface.curvature", curvature_form_names, "morris_corrected");
   if (doc.has("interface.reliable_eps")) interface.reliable_eps = positive(doc, "interface.reliable_eps");
 }
 

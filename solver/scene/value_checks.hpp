@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -88,7 +89,7 @@ inline void check_ordered(const SceneDocument& doc, std::string_view max_key, co
 
 // One of a fixed set of names, mapped to its enum value; `fallback` (a name) when absent.
 template <class E>
-E choice(SceneDocument& doc, std::string_view key, std::initializer_list<std::pair<std::string_view, E>> names,
+E choice(SceneDocument& doc, std::string_view key, std::span<const std::pair<std::string_view, E>> names,
          std::string_view fallback) {
   const std::string value = doc.get_or<std::string>(key, std::string(fallback));
   std::string expected;
@@ -97,6 +98,12 @@ E choice(SceneDocument& doc, std::string_view key, std::initializer_list<std::pa
     expected += (expected.empty() ? "\"" : ", \"") + std::string(name) + "\"";
   }
   doc.fail(key, "expected one of " + expected + ", got \"" + value + "\"");
+}
+
+template <class E>
+E choice(SceneDocument& doc, std::string_view key, std::initializer_list<std::pair<std::string_view, E>> names,
+         std::string_view fallback) {
+  return choice<E>(doc, key, std::span<const std::pair<std::string_view, E>>(names.begin(), names.size()), fallback);
 }
 
 }  // namespace sphst::scene_checks
