@@ -30,12 +30,13 @@ foreach(source ${SPHST_TEST_SOURCES})
   endif()
 endforeach()
 
-# The provenance.json every study program writes beside its tables (reports/SCHEMA.md).
+# The provenance.json every study program writes beside its tables (reports/SCHEMA.md), and the
+# checks its command line shares (study_command_line.hpp).
 # One per precision (SPHST_PRECISIONS): sphst_study_record, sphst_study_record_f32.
 foreach(precision IN LISTS SPHST_PRECISIONS)
   sphst_precision_suffix(${precision} suffix)
   add_library(sphst_study_record${suffix} STATIC study_record/study_record.cpp)
-  target_link_libraries(sphst_study_record${suffix} PUBLIC sphst_core${suffix})
+  target_link_libraries(sphst_study_record${suffix} PUBLIC sphst_core${suffix} CLI11::CLI11)
   target_include_directories(sphst_study_record${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study_record)
 endforeach()
 

@@ -28,16 +28,6 @@ inline void override_surface_tension(SceneDocument& doc, SurfaceTensionModel mod
   doc.apply_override(text);
 }
 
-// The registered model a study's --model argument names; else the reason on stderr and nullopt.
-inline std::optional<SurfaceTensionModel> model_argument(const char* program, const char* name) {
-  try {
-    return surface_tension_model_named(name);
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "%s: %s\n", program, error.what());
-    return std::nullopt;
-  }
-}
-
 // Morris viscosity mu in both phases of a two-phase scene.
 inline void override_viscosity(SceneDocument& doc, double mu) {
   override_string(doc, "physics.viscosity", "morris");

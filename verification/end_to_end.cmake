@@ -73,13 +73,16 @@ sphst_expect_scene_error(dx_not_tiling discretization.dx "whole number" discreti
 # A usage error (an unknown option, a missing argument, a bad --threads) is exit code 2 with a
 # message, as a scene error is, and writes nothing: sphst_expect_usage_error(NAME EXPECTED ARG...),
 # %OUT% in an ARG standing for the test's output folder.
-function(sphst_expect_usage_error name regex)
+function(sphst_expect_usage_error_of program name regex)
   set(out ${E2E_DIR}/usage_${name})
   string(REPLACE "%OUT%" "${out}" args "${ARGN}")
   add_test(NAME e2e.usage.${name}
-           COMMAND ${CMAKE_COMMAND} -DSPHST=$<TARGET_FILE:sphst> "-DARGS=${args}" "-DEXPECT=${regex}" -DOUT=${out}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${program}> "-DARGS=${args}" "-DEXPECT=${regex}" -DOUT=${out}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/expect_usage_error.cmake)
   set_tests_properties(e2e.usage.${name} PROPERTIES LABELS e2e)
+endfunction()
+function(sphst_expect_usage_error name regex)
+  sphst_expect_usage_error_of(sphst ${name} ${regex} ${ARGN})
 endfunction()
 sphst_expect_usage_error(no_subcommand "A subcommand is required")
 sphst_expect_usage_error(unknown_option "--bogus" run ${FLAT_SCENE} --out %OUT% --bogus)
@@ -88,6 +91,21 @@ sphst_expect_usage_error(zero_threads "must be a whole number of threads, at lea
                          run ${FLAT_SCENE} --out %OUT% --threads 0)
 sphst_expect_usage_error(threads_not_a_number "(got two)" run ${FLAT_SCENE} --out %OUT% --threads two)
 sphst_expect_usage_error(geometry_zero_threads "at least 1 (got 0)" geometry ${FLAT_SCENE} --out %OUT% --threads 0)
+# The study programs parse their command lines the same way: an unknown option or a bad value
+# stops them with exit 2 before a study starts or anything is written.
+sphst_expect_usage_error_of(static_interface_study study_unknown_option "--bogus-arg" %OUT% --bogus-arg)
+sphst_expect_usage_error_of(static_interface_study study_option_for_folder "out_dir is required" --bogus-arg)
+sphst_expect_usage_error_of(morris_study study_resolution_not_a_number "(got abc)"
+                            equilibrium_rod %OUT% --resolution abc)
+sphst_expect_usage_error_of(morris_study study_unknown_case "unknown case 'rod'" rod %OUT%)
+sphst_expect_usage_error_of(morris_study study_unknown_kernel "unknown kernel 'cubicc'" equilibrium_rod %OUT% --kernel cubicc)
+sphst_expect_usage_error_of(capillary_wave_study study_unknown_model "unknown surface-tension model 'nope'"
+                            %OUT% --model nope)
+sphst_expect_usage_error_of(three_phase_study study_unknown_sigmas "--sigmas" %OUT% --sigmas unequl)
+sphst_expect_usage_error_of(hydrostatic_study study_extra_argument "not expected: extra" %OUT% --quick extra)
+sphst_expect_usage_error_of(flow_study study_unknown_flow_study "tg not in" tg %OUT%)
+sphst_expect_usage_error_of(stability_study study_zero_jobs "at least 1 (got 0)" %OUT% --jobs 0)
+sphst_expect_usage_error_of(geometry_convergence study_unknown_subset "--subset" --out %OUT% --subset fastest)
 add_test(NAME e2e.usage.version COMMAND sphst --version)
 set_tests_properties(e2e.usage.version PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "^sphst [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ")
 add_test(NAME e2e.usage.models COMMAND sphst models)

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace sphst::cli {
@@ -15,17 +17,40 @@ constexpr const char* exit_codes =
     "written); 3 the run blew up (its output up to then is intact); 130 and 143 stopped by SIGINT or "
     "SIGTERM (a checkpoint is written: continue with --restart).";
 
-// --threads: a whole number of OpenMP threads, at least 1.
-inline CLI::Validator thread_count() {
+// A whole number of `what`, at least `least` (e.g. --threads, --jobs, a resolution); CLI11's own
+// range check would print the whole range of a double.
+inline CLI::Validator whole_number_at_least(int least, std::string what) {
   return CLI::Validator(
-      [](std::string& value) -> std::string {
+      [least, what](std::string& value) -> std::string {
         int n = 0;
         const char* end = value.data() + value.size();
         const auto [stop, error] = std::from_chars(value.data(), end, n);
-        if (error != std::errc() || stop != end || n < 1) return "must be a whole number of threads, at least 1 (got " + value + ")";
+        if (error != std::errc() || stop != end || n < least)
+          return "must be a whole number of " + what + ", at least " + std::to_string(least) + " (got " + value + ")";
         return {};
       },
-      "THREADS");
+      "N");
+}
+
+// --threads: a whole number of OpenMP threads, at least 1.
+inline CLI::Validator thread_count() { return whole_number_at_least(1, "threads"); }
+
+// A finite number above `least` (or, when `or_equal`, at least it).
+inline CLI::Validator number_above(double least, bool or_equal = false) {
+  return CLI::Validator(
+      [least, or_equal](std::string& value) -> std::string {
+        double x = 0;
+        const char* end = value.data() + value.size();
+        const auto [stop, error] = std::from_chars(value.data(), end, x);
+        if (error != std::errc() || stop != end || !std::isfinite(x) || x < least || (!or_equal && x == least))
+        {
+          char bound[32];
+          std::snprintf(bound, sizeof bound, "%g", least);
+          return std::string("must be a number ") + (or_equal ? "at least " : "above ") + bound + " (got " + value + ")";
+        }
+        return {};
+      },
+      "X");
 }
 
 // Parses the command line: 0 after --help or --version, a subcommand's own code when it ran

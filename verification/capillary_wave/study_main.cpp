@@ -16,6 +16,7 @@
 
 #include "capillary_wave_case.hpp"
 #include "case_scene.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -29,29 +30,20 @@ std::string optional_number(std::optional<double> v) { return v ? std::to_string
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: capillary_wave_study OUT_DIR [--quick] [--model NAME] [--resolution N] [--t-end T]\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
+  CLI::App app{"The capillary wave against Prosperetti (1981) (the comment atop study_main.cpp)"};
+  std::filesystem::path out;
   bool quick = false;
   std::vector<int> resolutions = {32, 64, 128};
   std::optional<double> t_end;
-  std::vector<SurfaceTensionModel> models = all_surface_tension_models();
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") quick = true;
-    else if (arg == "--resolution" && i + 1 < argc) resolutions = {std::stoi(argv[++i])};
-    else if (arg == "--t-end" && i + 1 < argc) t_end = std::stod(argv[++i]);
-    else if (arg == "--model" && i + 1 < argc) {
-      const auto model = cases::model_argument("capillary_wave_study", argv[++i]);
-      if (!model) return 2;
-      models = {*model};
-    } else {
-      std::fprintf(stderr, "capillary_wave_study: unknown argument '%s'\n", arg.c_str());
-      return 2;
-    }
-  }
+  std::vector<std::string> model_names;
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "32 particles per wavelength only");
+  app.add_option("--model", model_names, "only this surface-tension model (repeatable)")->check(cases::model_name());
+  app.add_option_function<int>("--resolution", [&](int n) { resolutions = {n}; }, "only this many particles per wavelength")
+      ->check(sphst::cli::whole_number_at_least(1, "particles per wavelength"));
+  app.add_option("--t-end", t_end, "instead of the scene's end time")->check(sphst::cli::number_above(0));
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
   if (quick) resolutions.resize(1);
   cases::StudyRecord record(out, quick ? "capillary_wave_quick" : "capillary_wave", argc, argv,
                             {{"capillary_wave_summary.csv", {"model", "kernel", "hdx", "resolution", "t_end"},

@@ -1,7 +1,7 @@
-# Runs `sphst ARGS` (a ;-list) and checks that it stops with the usage exit code 2 (app/cli.hpp),
+# Runs `PROGRAM ARGS` (a ;-list; the sphst program or a study program) and checks that it stops with the usage exit code 2 (app/cli.hpp),
 # prints a message containing EXPECT, and writes nothing into OUT.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${SPHST} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
+execute_process(COMMAND ${PROGRAM} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out)
 if(NOT code EQUAL 2)
   message(FATAL_ERROR "expected exit code 2, got ${code}: ${err}${out}")
 endif()

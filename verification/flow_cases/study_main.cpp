@@ -13,6 +13,7 @@
 #include <string>
 
 #include "acoustic_wave.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "taylor_green.hpp"
 
@@ -65,19 +66,16 @@ int acoustic_study(const std::filesystem::path& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::cerr << "usage: flow_study taylor_green|acoustic OUT_DIR\n";
-    return 2;
-  }
-  const std::string which = argv[1];
-  if (which != "taylor_green" && which != "acoustic") {
-    std::cerr << "flow_study: unknown study '" << which << "'\n";
-    return 2;
-  }
+  CLI::App app{"The flow studies: Taylor-Green vortex decay and the acoustic wave's speed of sound"};
+  std::string which;
+  std::filesystem::path out;
+  app.add_option("study", which, "which study")->required()->check(CLI::IsMember({"taylor_green", "acoustic"}));
+  app.add_option("out_dir", out, "output folder")->required();
+  if (const int code = sphst::cli::parse(app, argc, argv); code >= 0) return code;
   const std::string table = "flow_" + which + ".csv";
-  sphst::cases::StudyRecord record(argv[2], "flow_" + which, argc, argv,
+  sphst::cases::StudyRecord record(out, "flow_" + which, argc, argv,
                                    {{table, {"kernel", "hdx", "n"}, "one run: kernel, hdx and particles per wavelength"}});
-  const int status = (which == "taylor_green" ? taylor_green_study : acoustic_study)(std::filesystem::path(argv[2]) / table);
+  const int status = (which == "taylor_green" ? taylor_green_study : acoustic_study)(out / table);
   if (status == 0) record.complete();
   return status;
 }

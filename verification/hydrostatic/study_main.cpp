@@ -14,18 +14,19 @@
 #include <vector>
 
 #include "hydrostatic_column.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 
 using namespace sphst;
 using namespace sphst::hydrostatic;
 
 int main(int argc, char** argv) {
-  if (argc < 2 || (argc == 3 && std::string(argv[2]) != "--quick") || argc > 3) {
-    std::fprintf(stderr, "usage: hydrostatic_study OUT_DIR [--quick]\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
-  const bool quick = argc == 3;
+  CLI::App app{"The hydrostatic column between walls over resolutions (the comment atop study_main.cpp)"};
+  std::filesystem::path out;
+  bool quick = false;
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "dx = 0.02 and 0.01 to t = 1");
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   const std::vector<double> spacings = quick ? std::vector<double>{0.02, 0.01} : std::vector<double>{0.02, 0.01, 0.005};
   const double t_end = quick ? 1.0 : 2.0;
   cases::StudyRecord record(out, quick ? "hydrostatic_column_quick" : "hydrostatic_column", argc, argv,

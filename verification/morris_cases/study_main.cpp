@@ -28,6 +28,7 @@
 
 #include "case_scene.hpp"
 #include "morris_case.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -77,45 +78,30 @@ std::string optional_number(std::optional<double> v) { return v ? std::to_string
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: morris_study CASE OUT_DIR [--quick] [--model NAME] [--kernel K] [--hdx H] [--resolution N] "
-                 "[--mu MU] [--study NAME]\n");
-    return 2;
-  }
-  const DropCase drop_case = parse_drop_case(argv[1]);
-  const std::filesystem::path out = argv[2];
+  CLI::App app{"The Morris (2000) drop cases over models and resolutions (the comment atop study_main.cpp)"};
+  std::string case_name, study;  // study: the record's name (reports/SCHEMA.md); a study built on these runs names its own
+  std::filesystem::path out;
   bool quick = false;
-  std::string study;  // the record's study name (reports/SCHEMA.md): a study built on these runs names its own
   int only_resolution = 0;
-  std::optional<double> only_mu;
-  std::optional<KernelType> kernel;  // the scene's when not given
-  std::optional<double> hdx;
-  std::vector<SurfaceTensionModel> models = all_surface_tension_models();
-  for (int i = 3; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") quick = true;
-    else if (arg == "--study" && i + 1 < argc) study = argv[++i];
-    else if (arg == "--resolution" && i + 1 < argc) only_resolution = std::stoi(argv[++i]);
-    else if (arg == "--mu" && i + 1 < argc) only_mu = std::stod(argv[++i]);
-    else if (arg == "--hdx" && i + 1 < argc) hdx = std::stod(argv[++i]);
-    else if (arg == "--kernel" && i + 1 < argc) {
-      try {
-        kernel = parse_kernel_type(argv[++i]);
-      } catch (const std::exception& error) {
-        std::fprintf(stderr, "morris_study: %s\n", error.what());
-        return 2;
-      }
-    }
-    else if (arg == "--model" && i + 1 < argc) {
-      const auto model = cases::model_argument("morris_study", argv[++i]);
-      if (!model) return 2;
-      models = {*model};
-    }
-    else {
-      std::fprintf(stderr, "morris_study: unknown argument '%s'\n", arg.c_str());
-      return 2;
-    }
-  }
+  std::optional<double> only_mu, hdx;  // hdx, kernel: the scene's when not given
+  std::string kernel_choice;
+  std::vector<std::string> model_names;
+  app.add_option("case", case_name, "the drop case")
+      ->required()
+      ->check(cases::accepted_by([](const std::string& name) { parse_drop_case(name); }, "CASE"));
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "the coarsest resolution only");
+  app.add_option("--model", model_names, "only this surface-tension model (repeatable)")->check(cases::model_name());
+  app.add_option("--kernel", kernel_choice, "instead of the scene's kernel")->check(cases::kernel_name_check());
+  app.add_option("--hdx", hdx, "instead of the scene's h/dx")->check(sphst::cli::number_above(0));
+  app.add_option("--resolution", only_resolution, "only this many particles across the box")->check(sphst::cli::whole_number_at_least(1, "particles across"));
+  app.add_option("--mu", only_mu, "only this viscosity")->check(sphst::cli::number_above(0, true));
+  app.add_option("--study", study, "the study name its record gives");
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  const DropCase drop_case = parse_drop_case(case_name);
+  const std::optional<KernelType> kernel =
+      kernel_choice.empty() ? std::nullopt : std::optional<KernelType>(parse_kernel_type(kernel_choice));
+  const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
   const std::string name = drop_case_name(drop_case);
   if (study.empty()) study = "morris_" + name + (quick ? "_quick" : "");
   cases::StudyRecord record(out, study, argc, argv,

@@ -25,6 +25,7 @@
 #include "io/atomic_file.hpp"
 #include "stability_plan.hpp"
 #include "stability_verdict.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -94,51 +95,24 @@ double expected_cost(const Cell& cell, const morris_cases::DropCaseConfig& confi
   return static_cast<double>(config.record_every) * cell.hdx * cell.hdx;  // record_every ~ steps / 200
 }
 
-// A positive integer option value, or std::invalid_argument naming the option.
-int positive_integer(const char* option, const std::string& value) {
-  std::size_t used = 0;
-  int n = 0;
-  try {
-    n = std::stoi(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size() || n < 1)
-    throw std::invalid_argument(std::string(option) + " needs a positive integer, not '" + value + "'");
-  return n;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argv[1][0] == '-') {
-    std::fprintf(stderr, "usage: stability_study OUT_DIR [--quick] [--model NAME] [--axis NAME] [--jobs N]\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
+  CLI::App app{"The stability map of the equilibrium rod (the comment atop study_main.cpp)"};
+  std::filesystem::path out;
   bool quick = false;
   int jobs = 1;
-  std::vector<SurfaceTensionModel> models;
+  std::vector<std::string> model_names, axis_names;
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "the quick map");
+  app.add_option("--model", model_names, "only this surface-tension model (repeatable)")->check(cases::model_name());
+  app.add_option("--axis", axis_names, "only this axis (repeatable)")
+      ->check(cases::accepted_by([](const std::string& name) { parse_axis(name); }, "AXIS"));
+  app.add_option("--jobs", jobs, "runs at a time")->check(sphst::cli::whole_number_at_least(1, "jobs"));
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
   std::vector<Axis> axes;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    try {
-      if (arg == "--quick") quick = true;
-      else if (arg == "--model" && has_value) {
-        const auto model = cases::model_argument("stability_study", argv[++i]);
-        if (!model) return 2;
-        models.push_back(*model);
-      } else if (arg == "--axis" && has_value) axes.push_back(parse_axis(argv[++i]));
-      else if (arg == "--jobs" && has_value) {
-        jobs = positive_integer("--jobs", argv[++i]);
-      } else throw std::invalid_argument("unknown argument '" + arg + "'" + (has_value ? "" : " (or its value missing)"));
-    } catch (const std::exception& error) {
-      std::fprintf(stderr, "stability_study: %s\n", error.what());
-      return 2;
-    }
-  }
-  if (models.empty()) models = all_surface_tension_models();
+  for (const std::string& name : axis_names) axes.push_back(parse_axis(name));
   const std::vector<Cell> cells = map_cells(quick, models, axes);
 
   // The distinct runs, each once: with several jobs the longest first (the last to finish are then

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "app/cli.hpp"
 #include "studies/geometry_case.hpp"
 #include "study_record.hpp"
 
@@ -308,8 +309,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder")->required();
   app.add_option("--subset", subset, "fast (the ctest subset), full, or the accuracy-cost circle: cost, cost_fast")
       ->check(CLI::IsMember({"fast", "full", "cost", "cost_fast"}));
-  app.add_option("--threads", threads, "OpenMP threads (default: OpenMP's)")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--threads", threads, "OpenMP threads (default: OpenMP's)")->check(sphst::cli::thread_count());
+  if (const int code = sphst::cli::parse(app, argc, argv); code >= 0) return code;
   if (threads > 0) omp_set_num_threads(threads);
 
   const auto start = std::chrono::steady_clock::now();

@@ -19,6 +19,7 @@
 
 #include "case_scene.hpp"
 #include "static_interface.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -26,38 +27,24 @@ using namespace sphst;
 using namespace sphst::surface_tension_cases;
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: static_interface_study OUT_DIR [--quick] [--kernel NAME] [--model NAME] [--seed N] [--base-h] "
-                 "[--stages LIST] [--mu MU] [--shifting A]\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
-  bool quick = false;
-  bool base_h = false;
-  std::string only_stages;
-  std::string only_kernel;
+  CLI::App app{"The static-interface KE study (the comment atop study_main.cpp)"};
+  std::filesystem::path out;
+  bool quick = false, base_h = false;
+  std::string only_stages, only_kernel;
   double mu = 0, shifting = 0;
   unsigned only_seed = 0;
-  std::vector<SurfaceTensionModel> models = all_surface_tension_models();
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") quick = true;
-    else if (arg == "--kernel" && i + 1 < argc) only_kernel = argv[++i];
-    else if (arg == "--seed" && i + 1 < argc) only_seed = static_cast<unsigned>(std::stoul(argv[++i]));
-    else if (arg == "--model" && i + 1 < argc) {
-      const auto model = cases::model_argument("static_interface_study", argv[++i]);
-      if (!model) return 2;
-      models = {*model};
-    }
-    else if (arg == "--base-h") base_h = true;
-    else if (arg == "--stages" && i + 1 < argc) only_stages = argv[++i];
-    else if (arg == "--mu" && i + 1 < argc) mu = std::stod(argv[++i]);
-    else if (arg == "--shifting" && i + 1 < argc) shifting = std::stod(argv[++i]);
-    else {
-      std::fprintf(stderr, "static_interface_study: unknown argument '%s'\n", arg.c_str());
-      return 2;
-    }
-  }
+  std::vector<std::string> model_names;
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "quintic and cubic, hdx 1.5 and 1.0, one seed, to t = 0.2");
+  app.add_option("--kernel", only_kernel, "only this kernel")->check(cases::kernel_name_check());
+  app.add_option("--model", model_names, "only this surface-tension model (repeatable)")->check(cases::model_name());
+  app.add_option("--seed", only_seed, "only this seed")->check(sphst::cli::whole_number_at_least(1, "seeds"));
+  app.add_flag("--base-h", base_h, "only hdx 1.5 for every stage");
+  app.add_option("--stages", only_stages, "these h sets, e.g. 1.0/1.0/1.0,1.0/1.0/1.5 (hdx/normal/curvature)");
+  app.add_option("--mu", mu, "Morris viscosity of both phases")->check(sphst::cli::number_above(0, true));
+  app.add_option("--shifting", shifting, "particle shifting coefficient A")->check(sphst::cli::number_above(0, true));
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
   struct Stages { double hdx, normal, curvature; };
   std::vector<KernelType> kernels = {KernelType::quintic, KernelType::cubic};
   std::vector<Stages> stages = {{1.5, 1.5, 1.5}, {1.0, 1.0, 1.0}};

@@ -19,6 +19,7 @@
 
 #include "case_scene.hpp"
 #include "neumann_lens_case.hpp"
+#include "study_command_line.hpp"
 #include "study_record.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -26,38 +27,24 @@ using namespace sphst;
 using namespace sphst::three_phase;
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: three_phase_study OUT_DIR [--quick] [--model NAME] [--resolution N] "
-                         "[--sigmas equal|unequal] [--t-end T]\n");
-    return 2;
-  }
-  const std::filesystem::path out = argv[1];
+  CLI::App app{"The Neumann-triangle lens (the comment atop study_main.cpp)"};
+  std::filesystem::path out;
   bool quick = false;
   std::vector<int> resolutions = {50, 100, 150};
   std::vector<SigmaSet> sets = {SigmaSet::equal, SigmaSet::unequal};
   std::optional<double> t_end;
-  std::vector<SurfaceTensionModel> models = all_surface_tension_models();
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--quick") quick = true;
-    else if (arg == "--resolution" && i + 1 < argc) resolutions = {std::stoi(argv[++i])};
-    else if (arg == "--t-end" && i + 1 < argc) t_end = std::stod(argv[++i]);
-    else if (arg == "--sigmas" && i + 1 < argc) {
-      const std::string name = argv[++i];
-      if (name != "equal" && name != "unequal") {
-        std::fprintf(stderr, "three_phase_study: --sigmas takes equal or unequal, got '%s'\n", name.c_str());
-        return 2;
-      }
-      sets = {name == "equal" ? SigmaSet::equal : SigmaSet::unequal};
-    } else if (arg == "--model" && i + 1 < argc) {
-      const auto model = cases::model_argument("three_phase_study", argv[++i]);
-      if (!model) return 2;
-      models = {*model};
-    } else {
-      std::fprintf(stderr, "three_phase_study: unknown argument '%s'\n", arg.c_str());
-      return 2;
-    }
-  }
+  std::vector<std::string> model_names;
+  app.add_option("out_dir", out, "output folder")->required();
+  app.add_flag("--quick", quick, "50 across only");
+  app.add_option("--model", model_names, "only this surface-tension model (repeatable)")->check(cases::model_name());
+  app.add_option_function<int>("--resolution", [&](int n) { resolutions = {n}; }, "only this many particles across")
+      ->check(sphst::cli::whole_number_at_least(1, "particles across"));
+  app.add_option_function<std::string>("--sigmas", [&](const std::string& name) {
+       sets = {name == "equal" ? SigmaSet::equal : SigmaSet::unequal};
+     }, "only this coefficient set")->check(CLI::IsMember({"equal", "unequal"}));
+  app.add_option("--t-end", t_end, "instead of the scene's end time")->check(sphst::cli::number_above(0));
+  if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
+  const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
   if (quick) resolutions.resize(1);
   cases::StudyRecord record(out, quick ? "three_phase_quick" : "three_phase", argc, argv,
                             {{"neumann_lens_summary.csv", {"sigmas", "model", "resolution", "t_end"},
