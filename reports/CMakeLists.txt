@@ -28,5 +28,11 @@ set_tests_properties(report.scorecard_quick PROPERTIES LABELS report TIMEOUT 900
 add_test(NAME report.results_provenance COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --check
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(report.results_provenance PROPERTIES LABELS report)
+# The stored study results whose physics fingerprint is not this build's (stale: made by code that
+# computes other numbers), listed in the test log; it fails only when the listing cannot be made.
+add_test(NAME report.stale_results
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --stale --build ${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.stale_results PROPERTIES LABELS report PASS_REGULAR_EXPRESSION "stored study results are stale")
 add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)

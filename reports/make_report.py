@@ -29,7 +29,7 @@ import threading
 import time
 
 import claims
-from study_io import read_record, read_rows, table_path
+from study_io import current_fingerprint, read_record, read_rows, record_fingerprint, table_path
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
 REPORTS = SOURCE / "reports"
@@ -213,9 +213,15 @@ def study_wall_seconds(directory):
     return total
 
 
-def provenance_table(used):
+def freshness(records, fingerprint):
+    """'current' when every record names the physics fingerprint of the build making the report, else 'stale'
+    (made by code that computes other numbers, or before fingerprints were recorded)."""
+    return "current" if all(record_fingerprint(r) == fingerprint for r in records) else "stale"
+
+
+def provenance_table(used, fingerprint):
     """One row per result; the results of a group (the runs of one accuracy-cost study) in one row."""
-    lines = ["| study | results | status | commit | wall s | command |", "|---|---|---|---|---|---|"]
+    lines = ["| study | results | status | physics fingerprint | commit | wall s | command |", "|---|---|---|---|---|---|---|"]
     rows = {}
     for name, (how, directory, group) in used.items():
         rows.setdefault((group or name, how), []).append(directory)
@@ -228,7 +234,7 @@ def provenance_table(used):
         command = records[0].get("command", "?")
         if len(directories) > 1:
             name, command = f"{name} ({len(directories)} runs)", f"{command}` and the other runs' `…"
-        lines.append(f"| {name} | {how}: `{shown}` | {statuses} | {commits} | "
+        lines.append(f"| {name} | {how}: `{shown}` | {statuses} | {freshness(records, fingerprint)} | {commits} | "
                      f"{sum(study_wall_seconds(d) for d in directories):.0f} | `{command}` |")
     return lines
 
@@ -290,6 +296,19 @@ def stability_section(out, directories):
     return [demote_to(text, 2), ""] + figure
 
 
+def stale_note(used, fingerprint):
+    """The report's statement of the build's physics fingerprint and of the results made by another."""
+    stale = sorted(name for name, (_, directory, _) in used.items()
+                   if freshness([read_record(directory) or {}], fingerprint) == "stale")
+    text = (f"Built with physics fingerprint `{fingerprint}` (`sphst fingerprint`: a hash of the results of a fixed set "
+            "of short runs over every model, kernel and form). ")
+    if not stale:
+        return text + "Every result below was made by a build with that fingerprint."
+    return text + (f"**{len(stale)} of {len(used)} results are stale**: made by a build with another fingerprint or "
+                   "before fingerprints were recorded, so the current code may compute other numbers for them "
+                   "(marked in the provenance table at the end; `reports/results_provenance.py --stale` lists them).")
+
+
 def write_html(markdown_text, path):
     try:
         import markdown
@@ -314,6 +333,7 @@ def main():
     if args.results and not args.results.is_absolute() and not args.results.exists():
         args.results = SOURCE / args.results  # REPORT_RESULTS=reports/results from the build folder
     start = time.time()
+    fingerprint = current_fingerprint(build)
     stored = stored_results(args.results)
     plan = [s for s in STUDIES if not args.quick or s.quick_args is not None]
     used, to_run = {}, []
@@ -366,6 +386,7 @@ def main():
           f"one OpenMP thread each, {args.jobs} at a time; table at the end). "
           + ("Quick mode: coarse resolutions and short times only; its numbers show that the pipeline works, "
              "not the converged answers." if args.quick else ""), "",
+          stale_note(used, fingerprint), "",
           "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
     md += ["", (out / "morris.md").read_text(), ""]
@@ -381,7 +402,7 @@ def main():
     md += accuracy_cost
     md += stability
     md += speed_precision
-    md += ["## Provenance of the results", ""] + provenance_table(used) + [""]
+    md += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]
     text = "\n".join(md) + "\n"
     (out / "report.md").write_text(text)
     write_html(text, out / "report.html")

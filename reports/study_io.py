@@ -70,3 +70,21 @@ def read_record(directory):
         return json.loads((pathlib.Path(directory) / "provenance.json").read_text())
     except (OSError, ValueError):
         return None
+
+
+def record_fingerprint(record):
+    """The physics fingerprint (`sphst fingerprint`) of the build that made a study record, or None
+    (records made before the fingerprint existed)."""
+    return ((record or {}).get("provenance") or {}).get("physics_fingerprint")
+
+
+def current_fingerprint(build):
+    """The physics fingerprint of the build folder's sphst program: the last line of `sphst
+    fingerprint` (about a second). SystemExit naming the program when it cannot be run."""
+    import subprocess
+    program = pathlib.Path(build) / "solver" / "sphst"
+    try:
+        done = subprocess.run([str(program), "fingerprint"], capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError) as error:
+        sys.exit(f"cannot run {program} fingerprint: {error}")
+    return done.stdout.strip().splitlines()[-1]

@@ -236,11 +236,27 @@ class Provenance(unittest.TestCase):
         used = {"rod": ("stored", study(tmp / "rod", [], command="morris_study rod"), None)}
         for name in ("r1", "r2", "r3"):
             used[name] = ("stored", study(tmp / "cost" / name, [], command=f"morris_study {name}"), "accuracy_cost_x")
-        rows = make_report.provenance_table(used)[2:]
+        rows = make_report.provenance_table(used, "0123456789abcdef")[2:]
         self.assertEqual(len(rows), 2)
         self.assertIn("| rod | stored: ", rows[0])
         self.assertTrue(rows[1].startswith("| accuracy_cost_x (3 runs) | stored: "), rows[1])
         self.assertIn(str(tmp / "cost") + "`", rows[1])
+
+    def test_a_result_is_current_only_when_its_records_name_the_builds_fingerprint(self):
+        tmp = pathlib.Path(tempfile.mkdtemp())
+        old, new = study(tmp / "old", []), study(tmp / "new", [])
+        record = json.loads((new / "provenance.json").read_text())
+        record["provenance"]["physics_fingerprint"] = "0123456789abcdef"
+        (new / "provenance.json").write_text(json.dumps(record))
+        old_record, new_record = make_report.read_record(old), make_report.read_record(new)
+        self.assertEqual(make_report.freshness([new_record], "0123456789abcdef"), "current")
+        self.assertEqual(make_report.freshness([new_record], "fedcba9876543210"), "stale")
+        self.assertEqual(make_report.freshness([old_record], "0123456789abcdef"), "stale")  # none recorded
+        self.assertEqual(make_report.freshness([new_record, old_record], "0123456789abcdef"), "stale")
+        import results_provenance
+        stale = dict(results_provenance.stale_results(tmp, "0123456789abcdef"))
+        self.assertEqual(list(stale), ["old"])
+        self.assertIn("no fingerprint recorded", stale["old"])
 
 
 if __name__ == "__main__":

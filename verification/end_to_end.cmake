@@ -111,6 +111,10 @@ set_tests_properties(e2e.usage.version PROPERTIES LABELS e2e PASS_REGULAR_EXPRES
 add_test(NAME e2e.usage.models COMMAND sphst models)
 set_tests_properties(e2e.usage.models PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION
                      "surface-tension models [^\n]*: csf, stress, singularity_free\nkernels [^\n]*: cubic, quintic, wendland_c2, wendland_c4, gaussian\nnormal forms [^\n]*: raw, difference \\(default difference\\)\ncurvature forms [^\n]*: simple, difference, morris_corrected, adami2010 \\(default morris_corrected\\)")
+# `sphst fingerprint` prints a line per run and the fingerprint alone as its last line (the runs'
+# coverage and thread independence: test_fingerprint.cpp).
+add_test(NAME e2e.fingerprint COMMAND sphst fingerprint --threads 2)
+set_tests_properties(e2e.fingerprint PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "sphere_stress_quintic [^\n]*\n[0-9a-f]+\n$")
 add_test(NAME e2e.usage.help_lists_exit_codes COMMAND sphst run --help)
 set_tests_properties(e2e.usage.help_lists_exit_codes PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "Exit codes: 0 done.*3 the run blew up")
 

@@ -7,6 +7,7 @@
 
 #include "core/types.hpp"
 #include "io/atomic_file.hpp"
+#include "run/physics_fingerprint.hpp"
 #include "sphst/build_info.hpp"
 
 namespace sphst::cases {
@@ -25,8 +26,8 @@ std::string utc_now() {
 
 StudyRecord::StudyRecord(std::filesystem::path dir, std::string study, int argc, char** argv,
                          std::vector<StudyTable> tables)
-    : dir_(std::move(dir)), study_(std::move(study)), started_(utc_now()), tables_(std::move(tables)),
-      start_(std::chrono::steady_clock::now()) {
+    : dir_(std::move(dir)), study_(std::move(study)), started_(utc_now()), fingerprint_(physics_fingerprint().hash),
+      tables_(std::move(tables)), start_(std::chrono::steady_clock::now()) {
   for (int i = 0; i < argc; ++i) {
     if (i > 0) command_ += ' ';
     command_ += argv[i];
@@ -51,7 +52,7 @@ void StudyRecord::write(const char* status) const {
   j["provenance"] = {{"sphst_version", build_info::version}, {"git_commit", build_info::git_commit},
                      {"compiler", build_info::compiler},     {"cxx_flags", build_info::cxx_flags},
                      {"build_type", build_info::build_type}, {"real", real_name()},
-                     {"threads", omp_get_max_threads()}};
+                     {"threads", omp_get_max_threads()}, {"physics_fingerprint", fingerprint_}};
   j["tables"] = nlohmann::ordered_json::array();
   for (const StudyTable& t : tables_) j["tables"].push_back({{"file", t.file}, {"keys", t.keys}, {"rows", t.rows}});
   write_file_atomically(dir_ / "provenance.json", j.dump(2) + "\n");

@@ -2,7 +2,8 @@
 // The record every study program keeps in its output folder (reports/SCHEMA.md): OUT_DIR/
 // provenance.json names the study, the command, the build (the provenance of a run's
 // summary.json), each result table with the columns that identify a row, and whether the study
-// finished. Written as "running" when the study starts and "complete" by complete(), so a
+// finished, with the build's physics fingerprint (run/physics_fingerprint.hpp: about 0.2 s of
+// short runs at the start). Written as "running" when the study starts and "complete" by complete(), so a
 // report never takes an interrupted study's partial tables for results.
 #include <chrono>
 #include <filesystem>
@@ -28,7 +29,7 @@ class StudyRecord {
   void write(const char* status) const;
 
   std::filesystem::path dir_;
-  std::string study_, command_, started_;
+  std::string study_, command_, started_, fingerprint_;
   std::vector<StudyTable> tables_;
   std::chrono::steady_clock::time_point start_;
 };
