@@ -1,23 +1,26 @@
-# `make report` (reports/make_report.py): runs the studies not yet run (or reuses results newer
-# than their program and scenes) and writes reports/out/report.md, report.html and the figures.
-# REPORT_QUICK=1 make report: the quick version; REPORT_RESULTS=reports/results make report: the
-# stored results in place of running their studies.
-set(REPORT_PROGRAMS morris_study static_interface_study geometry_convergence)
-if(TARGET stability_study)  # the stability map (verification/stability)
-  list(APPEND REPORT_PROGRAMS stability_study)
-endif()
-add_custom_target(report
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report.py --build ${CMAKE_BINARY_DIR}
-          --out ${CMAKE_CURRENT_SOURCE_DIR}/out
-  DEPENDS ${REPORT_PROGRAMS}
-  USES_TERMINAL VERBATIM)
+# `make report` (reports/make_report.py): the report from the stored results (reports/results),
+# running nothing, into build/report/ (under a minute). `make report_quick` and `make report_full`
+# run the short or the whole plan of every study (each study one thread, as many at a time as
+# there are cores; the plan and its time estimate are printed first; a stopped plan resumes) into
+# build/report_quick/ and build/report_full/. The source tree is never written.
+set(REPORT_PROGRAMS morris_study static_interface_study capillary_wave_study three_phase_study hydrostatic_study
+                    geometry_convergence stability_study)
+set(REPORT_SCRIPT ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report.py --build ${CMAKE_BINARY_DIR})
+add_custom_target(report COMMAND ${REPORT_SCRIPT} --out ${CMAKE_BINARY_DIR}/report DEPENDS sphst USES_TERMINAL VERBATIM)
+foreach(plan quick full)
+  add_custom_target(report_${plan} COMMAND ${REPORT_SCRIPT} --plan ${plan} --out ${CMAKE_BINARY_DIR}/report_${plan}
+                    DEPENDS sphst ${REPORT_PROGRAMS} USES_TERMINAL VERBATIM)
+endforeach()
 
-# The quick report and the quick scorecard end to end (label "report"; a few minutes), and the
-# checks of the report tools (compare, reuse).
-add_test(NAME report.quick
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report.py --quick --jobs 1
-                 --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/report_quick)
-set_tests_properties(report.quick PROPERTIES LABELS report TIMEOUT 1800)
+# The report end to end (label "report"): from the stored results (every section, no figure
+# missing), and the pipeline plan (every study program's quick plan with one model, then every
+# section: a few minutes). The whole quick plan is a study (label "study", not in CI).
+add_test(NAME report.stored COMMAND ${REPORT_SCRIPT} --jobs 2 --out ${CMAKE_BINARY_DIR}/report_stored)
+set_tests_properties(report.stored PROPERTIES LABELS report TIMEOUT 600 PROCESSORS 2)
+add_test(NAME report.pipeline COMMAND ${REPORT_SCRIPT} --plan pipeline --jobs 2 --out ${CMAKE_BINARY_DIR}/report_pipeline)
+set_tests_properties(report.pipeline PROPERTIES LABELS report TIMEOUT 900 PROCESSORS 2)
+add_test(NAME study.report_quick COMMAND ${REPORT_SCRIPT} --plan quick --jobs 2 --out ${CMAKE_BINARY_DIR}/report_quick)
+set_tests_properties(study.report_quick PROPERTIES LABELS study TIMEOUT 3600)
 add_test(NAME report.scorecard_quick
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scorecard.py csf --quick --jobs 1
                  --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/scorecard_quick)
@@ -26,7 +29,7 @@ set_tests_properties(report.scorecard_quick PROPERTIES LABELS report TIMEOUT 900
 # the test log; reports/results/PROVENANCE.md is the stored table); fails when a result names no
 # commit.
 add_test(NAME report.results_provenance COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --check
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.results_provenance PROPERTIES LABELS report)
 # The stored study results whose physics fingerprint is not this build's (stale: made by code that
 # computes other numbers), listed in the test log; it fails only when the listing cannot be made.
@@ -34,5 +37,5 @@ add_test(NAME report.stale_results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --stale --build ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.stale_results PROPERTIES LABELS report PASS_REGULAR_EXPRESSION "stored study results are stale")
-add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)

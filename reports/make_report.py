@@ -1,21 +1,27 @@
 #!/usr/bin/python3
-"""Runs the verification studies the report needs, or reuses their results, and writes the report.
+"""Writes the verification report from study results: stored ones by default, or after running a plan.
 
-    make_report.py --build BUILD --out OUT [--quick] [--results DIR] [--jobs N]
+    make_report.py --build BUILD --out OUT [--plan stored|pipeline|quick|full] [--results DIR] [--jobs N]
+                   [--dry-run]
 
-`make report` in the build folder runs this with OUT = reports/out (REPORT_QUICK=1: --quick,
-REPORT_RESULTS=DIR: --results DIR). Writes OUT/report.md and OUT/report.html with the figures
-beside them, and the studies it ran under OUT/studies/NAME/ (sphst-study/1, reports/SCHEMA.md).
-
-A study is run unless OUT/studies/NAME holds a complete result of the same command that is
-newer than the study program and the study's scene files. --results DIR: take the stored
-results in DIR (any folder below it whose provenance.json names the study, e.g. reports/results)
-in place of running that study, whatever their age; the report lists their commits. --quick:
-the short version of every study, a few minutes on 2 cores. Studies run --jobs at a time (one
-OpenMP thread each), their output lines prefixed by their name.
+--plan stored (the default; `make report`): the report from the stored results in --results (default
+reports/results: any folder below it whose provenance.json names a study), running nothing; a study
+with no stored result is listed as missing. Under a minute.
+--plan quick | full (`make report_quick`, `make report_full`): the short or the whole version of
+every study. A study is taken from --results when given and stored there; else it is reused from
+OUT/studies/NAME when that holds a complete result of the same command newer than the study
+program and its scene files (so a stopped plan resumes where it stopped); else it is run. The plan
+and its time estimate (from earlier results of each study) are printed before anything runs;
+--dry-run stops there. --plan pipeline (ctest report.pipeline): the quick plan with one
+surface-tension model (csf) wherever a study takes --model: a check that every study program,
+section and the report work together, in a few minutes.
+Studies run --jobs at a time (one OpenMP thread each), their output lines prefixed by their name,
+into OUT/studies/NAME/ (sphst-study/1, reports/SCHEMA.md). Writes OUT/report.md and OUT/report.html
+with the figures beside them; it stops with an error rather than link a figure it did not make.
 """
 import argparse
 import concurrent.futures
+import re
 import dataclasses
 import datetime
 import itertools
@@ -36,6 +42,18 @@ REPORTS = SOURCE / "reports"
 USAGE = "usage.json"  # beside a study's results: the wall and CPU seconds of its process as run_study saw them
 
 
+@dataclasses.dataclass(frozen=True)
+class Plan:
+    name: str
+    quick: bool      # the studies' short versions (quick_args), under their quick record names
+    one_model: bool  # csf only, wherever a study takes --model
+    runs: bool       # runs the studies it has no result of (stored: never)
+
+
+PLANS = {"stored": Plan("stored", False, False, False), "pipeline": Plan("pipeline", True, True, True),
+         "quick": Plan("quick", True, False, True), "full": Plan("full", False, False, True)}
+
+
 @dataclasses.dataclass
 class Study:
     name: str                 # folder under OUT/studies
@@ -46,9 +64,10 @@ class Study:
     quick_record: str = None  # the record's name in quick mode, when not record + "_quick"
     inputs: tuple = ()        # source files whose change makes a result stale
     section: str = ""         # the report section that reads it
+    takes_model: bool = False  # the program takes --model (the pipeline plan runs csf only)
 
-    def command(self, build, directory, quick):
-        args = self.quick_args if quick else self.args
+    def command(self, build, directory, plan):
+        args = (self.quick_args if plan.quick else self.args) + (["--model", "csf"] if plan.one_model and self.takes_model else [])
         return [str(build / "verification" / self.program)] + [a.replace("{dir}", str(directory)) for a in args]
 
     def record_name(self, quick):
@@ -62,13 +81,13 @@ DENSITY_RATIO_SCENES = {"density_ratio_static_drop": "scenes/density_ratio/stati
                         "density_ratio_oscillating_drop": "scenes/density_ratio/oscillating_drop.toml"}
 STATIC_SCENE = ("scenes/static_flat_interface.toml",)  # the static-interface cases start from it
 STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-                 inputs=(f"scenes/morris/{c}.toml",), section="morris") for c in MORRIS_CASES] + [
+                 inputs=(f"scenes/morris/{c}.toml",), section="morris", takes_model=True) for c in MORRIS_CASES] + [
 ] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-          inputs=(f"scenes/sphere_3d/{c}.toml",), section="sphere") for c in SPHERE_CASES] + [
+          inputs=(f"scenes/sphere_3d/{c}.toml",), section="sphere", takes_model=True) for c in SPHERE_CASES] + [
 ] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-          inputs=(scene,), section="density_ratio") for c, scene in DENSITY_RATIO_SCENES.items()] + [
+          inputs=(scene,), section="density_ratio", takes_model=True) for c, scene in DENSITY_RATIO_SCENES.items()] + [
     Study("static_interface", "static_interface", "static_interface_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=STATIC_SCENE, section="static_interface"),
+          inputs=STATIC_SCENE, section="static_interface", takes_model=True),
     Study("static_interface_mu", "static_interface", "static_interface_study", ["{dir}", "--base-h", "--mu", "0.01"],
           inputs=STATIC_SCENE, section="static_interface"),
     Study("static_interface_mu001", "static_interface", "static_interface_study",
@@ -76,12 +95,12 @@ STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c,
     Study("static_interface_shift", "static_interface", "static_interface_study",
           ["{dir}", "--base-h", "--kernel", "quintic", "--shifting", "2"], inputs=STATIC_SCENE, section="static_interface"),
     Study("capillary_wave", "capillary_wave", "capillary_wave_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=("scenes/capillary_wave/capillary_wave.toml",), section="capillary_wave"),
+          inputs=("scenes/capillary_wave/capillary_wave.toml",), section="capillary_wave", takes_model=True),
     Study("hydrostatic_column", "hydrostatic_column", "hydrostatic_study", ["{dir}"], ["{dir}", "--quick"],
           inputs=("scenes/walls/hydrostatic_column.toml",), section="hydrostatic"),
     Study("three_phase", "three_phase", "three_phase_study", ["{dir}"], ["{dir}", "--quick"],
           inputs=("scenes/three_phase/neumann_lens.toml", "scenes/three_phase/neumann_lens_unequal.toml"),
-          section="three_phase"),
+          section="three_phase", takes_model=True),
     Study("geometry_convergence", "geometry_convergence_full", "geometry_convergence",
           ["--subset", "full", "--threads", "1", "--out", "{dir}"], ["--subset", "fast", "--threads", "1", "--out", "{dir}"],
           quick_record="geometry_convergence_fast", section="geometry"),
@@ -124,7 +143,7 @@ STUDIES += [accuracy_cost_run(case, *c, prefix=f"accuracy_cost_{case}/")
 
 # The stability map (verification/stability/study_main.cpp; its section: reports/stability_map.py --section OUT DIR).
 STUDIES.append(Study("stability", "stability_map", "stability/stability_study", ["{dir}", "--jobs", "2"], ["{dir}", "--quick"],
-                     inputs=("scenes/morris/equilibrium_rod.toml",), section="stability"))
+                     inputs=("scenes/morris/equilibrium_rod.toml",), section="stability", takes_model=True))
 
 
 def stored_results(results_dir):
@@ -138,23 +157,23 @@ def stored_results(results_dir):
     return found
 
 
-def reusable(study, build, directory, quick):
+def reusable(study, build, directory, plan):
     """A complete result of the same command, newer than the program and the study's inputs."""
     record = read_record(directory)
     if not record or record.get("status") != "complete":
         return False
-    if record["command"].split() != study.command(build, directory, quick):  # the same program (build) and arguments
+    if record["command"].split() != study.command(build, directory, plan):  # the same program (build) and arguments
         return False
     made = (directory / "provenance.json").stat().st_mtime
-    sources = [pathlib.Path(study.command(build, directory, quick)[0])] + [SOURCE / i for i in study.inputs]
+    sources = [pathlib.Path(study.command(build, directory, plan)[0])] + [SOURCE / i for i in study.inputs]
     return all(made > s.stat().st_mtime for s in sources)
 
 
-def run_study(study, build, directory, quick, lock):
+def run_study(study, build, directory, plan, lock):
     if directory.exists():
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
-    command = study.command(build, directory, quick)
+    command = study.command(build, directory, plan)
     start, load = time.time(), os.getloadavg()
     with open(directory.parent / f"{directory.name}.log", "w") as log:
         process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
@@ -196,8 +215,15 @@ def demote_to(markdown, level):
     return demote(markdown, max(0, level - first))
 
 
-def run_section(script, arguments):
-    subprocess.run([sys.executable, str(REPORTS / script)] + [str(a) for a in arguments], check=True)
+def run_sections(commands, jobs):
+    """Runs the section scripts [(script, arguments)] of reports/, `jobs` at a time (each writes its own files)."""
+    def run(command):
+        script, arguments = command
+        return subprocess.run([sys.executable, str(REPORTS / script)] + [str(a) for a in arguments]).returncode
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        failed = [c[0] for c, status in zip(commands, pool.map(run, commands)) if status != 0]
+    if failed:
+        sys.exit(f"make_report: section scripts failed: {', '.join(failed)}")
 
 
 def study_wall_seconds(directory):
@@ -239,11 +265,15 @@ def provenance_table(used, fingerprint):
     return lines
 
 
+def accuracy_cost_commands(out, section_dirs):
+    """The section scripts of the accuracy-cost studies of the plan (accuracy_cost.py --section)."""
+    return [("accuracy_cost.py", ["--section", section.removeprefix("accuracy_cost_"), out] + directories)
+            for section, directories in section_dirs.items() if section.startswith("accuracy_cost_")]
+
+
 def accuracy_cost_section(out, section_dirs):
-    """The accuracy-cost studies' sections (accuracy_cost.py --section), those of the plan only."""
+    """The accuracy-cost studies' sections, as accuracy_cost_commands wrote them."""
     studies = [s for s in section_dirs if s.startswith("accuracy_cost_")]
-    for section in studies:
-        run_section("accuracy_cost.py", ["--section", section.removeprefix("accuracy_cost_"), out] + section_dirs[section])
     if not studies:
         return []
     return ["## Accuracy against cost", "",
@@ -262,14 +292,19 @@ def accuracy_cost_section(out, section_dirs):
 MEASUREMENTS = REPORTS / "results"  # the stored speed and precision measurements (not studies make_report runs)
 
 
+def precision_commands(out):
+    """The precision study's section script (precision_study.py --section), when its results are stored."""
+    precision = MEASUREMENTS / "precision"
+    return [("precision_study.py", ["--section", out, precision])] if (precision / "precision.json").exists() else []
+
+
 def speed_precision_section(out):
     """The stored speed measurements (reports/results/speed: benchmarks/loop_bound.py's tables) and the precision
     study (reports/results/precision, rendered by precision_study.py --section): measurements of one machine on one
     day, shown as stored, never rerun by make_report."""
     speed, precision = MEASUREMENTS / "speed", MEASUREMENTS / "precision"
-    if not (precision / "precision.json").exists():
+    if not (out / "precision.md").exists():
         return []
-    run_section("precision_study.py", ["--section", out, precision])
     lines = ["## Speed and precision (stored measurements)", "",
              "Measured once on the 2-core machine of the suite's CI (`reports/results/speed/README.md` gives the commands; "
              "`make report` does not rerun benchmarks: speed is measured, never asserted, and a shared machine gives "
@@ -280,17 +315,21 @@ def speed_precision_section(out):
     return lines + [demote_to((out / "precision.md").read_text(), 3), ""]
 
 
-def stability_section(out, directories):
-    """The stability map's section (stability_map.py --section OUT DIR) from its first complete result; [] when
-    there is none or the script is missing."""
+def stability_commands(out, directories):
+    """The stability map's section script (stability_map.py --section OUT DIR) on its first complete result."""
     complete = [d for d in directories if (read_record(d) or {}).get("status") == "complete"]
-    if not complete or not (REPORTS / "stability_map.py").exists():
-        print("make_report: no stability section (no complete stability result, or reports/stability_map.py missing)",
-              flush=True)
+    if not complete:
+        print("make_report: no stability section (no complete stability result)", flush=True)
         return []
     if len(complete) > 1:
         print(f"make_report: {len(complete)} stability results; the section reads {complete[0]}", flush=True)
-    run_section("stability_map.py", ["--section", out, complete[0]])
+    return [("stability_map.py", ["--section", out, complete[0]])]
+
+
+def stability_section(out):
+    """The stability map's section as stability_commands wrote it; [] when it did not run."""
+    if not (out / "stability_map.md").exists():
+        return []
     text = (out / "stability_map.md").read_text()
     figure = [] if "stability_map.png" in text else ["![stability map](stability_map.png)", ""]
     return [demote_to(text, 2), ""] + figure
@@ -321,71 +360,119 @@ def write_html(markdown_text, path):
                     f"<style>{style}</style></head><body>\n{body}\n</body></html>\n")
 
 
+def earlier_seconds(directories):
+    """The CPU (else wall) seconds an earlier result of a study took, from the first folder that recorded them."""
+    for directory in directories:
+        usage = directory / USAGE
+        if usage.exists():
+            return json.loads(usage.read_text())["cpu_seconds"]
+        if (read_record(directory) or {}).get("status") == "complete" and study_wall_seconds(directory):
+            return study_wall_seconds(directory)
+    return None
+
+
+def print_plan(plan, to_run, out, jobs):
+    """The studies about to run and the time they are expected to take (from earlier results in OUT/studies)."""
+    estimates = {s.name: earlier_seconds([out / "studies" / s.name]) for s in to_run}
+    known = [t for t in estimates.values() if t is not None]
+    print(f"make_report: plan '{plan.name}': {len(to_run)} studies to run, {jobs} at a time"
+          + (f"; estimated {sum(known):.0f} s of CPU, about {sum(known) / max(1, min(jobs, len(to_run))) / 60:.1f} min"
+             f" of wall time" if known else "")
+          + (f" ({len(to_run) - len(known)} without an earlier time: not counted)" if len(known) < len(to_run) else ""),
+          flush=True)
+    for s in to_run:
+        estimate = estimates[s.name]
+        print(f"  {s.name}: {'%.0f s' % estimate if estimate is not None else 'no earlier time'}", flush=True)
+
+
+def linked_figures(markdown_text):
+    """The image files a report's markdown links."""
+    return sorted(set(re.findall(r"!\[[^\]]*\]\(([^)\s]+)\)", markdown_text)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", type=pathlib.Path, required=True)
     parser.add_argument("--out", type=pathlib.Path, required=True)
-    parser.add_argument("--quick", action="store_true", default=os.environ.get("REPORT_QUICK", "") not in ("", "0"))
-    parser.add_argument("--results", type=pathlib.Path, default=os.environ.get("REPORT_RESULTS") or None)
+    parser.add_argument("--plan", choices=list(PLANS), default="stored")
+    parser.add_argument("--results", type=pathlib.Path, help="stored results to use (default with --plan stored: "
+                        "reports/results)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--dry-run", action="store_true", help="print the plan and its time estimate, run nothing")
     args = parser.parse_args()
+    plan = PLANS[args.plan]
     build, out = args.build.resolve(), args.out.resolve()
-    if args.results and not args.results.is_absolute() and not args.results.exists():
-        args.results = SOURCE / args.results  # REPORT_RESULTS=reports/results from the build folder
+    results = args.results or (MEASUREMENTS if plan.name == "stored" else None)
+    if results and not results.is_absolute() and not results.exists():
+        results = SOURCE / results  # --results reports/results from the build folder
     start = time.time()
     fingerprint = current_fingerprint(build)
-    stored = stored_results(args.results)
-    plan = [s for s in STUDIES if not args.quick or s.quick_args is not None]
-    used, to_run = {}, []
-    for study in plan:
-        record = study.record_name(args.quick)
+    stored = stored_results(results)
+    used, to_run, missing = {}, [], []
+    for study in STUDIES if not plan.quick else [s for s in STUDIES if s.quick_args is not None]:
+        record = study.record_name(plan.quick)
         if record in stored:
             for directory in stored[record]:
                 used[f"{record} ({directory.name})"] = ("stored", directory, group(study))
             continue
         directory = out / "studies" / study.name
-        if reusable(study, build, directory, args.quick):
+        if not plan.runs:
+            missing.append(study.name)
+        elif reusable(study, build, directory, plan):
             used[study.name] = ("reused", directory, group(study))
         else:
             to_run.append(study)
             used[study.name] = ("run now", directory, group(study))
-    print(f"make_report: {'quick' if args.quick else 'full'} report into {out}: {len(to_run)} studies to run"
-          f" ({', '.join(s.name for s in to_run) or 'none'}), {len(used) - len(to_run)} results reused", flush=True)
+    plan_studies = [s for s in STUDIES if (not plan.quick or s.quick_args is not None) and s.name not in missing]
+    print(f"make_report: {plan.name} report into {out}: {len(used) - len(to_run)} results stored or reused"
+          + (f"; no stored result of {len(missing)} studies (left out: {', '.join(missing)})" if missing else ""), flush=True)
+    if to_run:
+        print_plan(plan, to_run, out, args.jobs)
+    if args.dry_run:
+        return
     lock = threading.Lock()
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         statuses = dict(zip((s.name for s in to_run),
-                            pool.map(lambda s: run_study(s, build, out / "studies" / s.name, args.quick, lock), to_run)))
+                            pool.map(lambda s: run_study(s, build, out / "studies" / s.name, plan, lock), to_run)))
     failed = [name for name, status in statuses.items() if status != 0]
     if failed:
         sys.exit(f"make_report: studies failed: {', '.join(failed)} (logs: {out / 'studies'}/NAME.log)")
+    out.mkdir(parents=True, exist_ok=True)
 
     section_dirs = {}
-    for study in plan:
-        record = study.record_name(args.quick)
+    for study in plan_studies:
+        record = study.record_name(plan.quick)
         directories = stored.get(record) or [out / "studies" / study.name]
         section_dirs.setdefault(study.section, [])
         section_dirs[study.section] += [d for d in directories if d not in section_dirs[study.section]]
-    run_section("plot_geometry_convergence.py", [section_dirs["geometry"][0], out])
-    run_section("static_interface_report.py", [out] + section_dirs["static_interface"])
-    run_section("morris_report.py", [out] + section_dirs["morris"])
-    run_section("sphere_report.py", [out] + section_dirs["sphere"])
-    run_section("capillary_wave_report.py", [out] + section_dirs["capillary_wave"])
-    run_section("density_ratio_report.py", [out] + section_dirs["density_ratio"])
-    run_section("hydrostatic_report.py", [out] + section_dirs["hydrostatic"])
-    run_section("three_phase_report.py", [out] + section_dirs["three_phase"])
+    for section in ("geometry", "static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic",
+                    "three_phase"):
+        section_dirs.setdefault(section, [])
+    geometry = section_dirs["geometry"][:1]
+    for stale_output in ("stability_map.md", "precision.md"):  # sections that may not run this time
+        (out / stale_output).unlink(missing_ok=True)
+    commands = [("plot_geometry_convergence.py", [geometry[0], out, "--shapes", "circle"])] if geometry else []  # the figures shown
+    commands += [(f"{section}_report.py", [out] + section_dirs[section]) for section in
+                 ("static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic", "three_phase")]
+    commands += accuracy_cost_commands(out, section_dirs) + stability_commands(out, section_dirs.get("stability", []))
+    commands += precision_commands(out)
+    run_sections(commands, args.jobs)
     accuracy_cost = accuracy_cost_section(out, section_dirs)
-    stability = stability_section(out, section_dirs.get("stability", []))
+    stability = stability_section(out)
     speed_precision = speed_precision_section(out)
 
     elapsed = time.time() - start
     study_hours = sum(study_wall_seconds(directory) for _, directory, _ in used.values()) / 3600
+    made = f"made {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M UTC} by `reports/make_report.py` in {elapsed:.0f} s"
     md = ["# sphst verification report", "",
-          f"{'Quick' if args.quick else 'Full'} report, made {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M UTC} "
-          f"by `reports/make_report.py` in {elapsed:.0f} s ({len(to_run)} studies run, the others reused or stored); "
-          f"the studies behind it took {study_hours:.1f} hours of wall time in all (the ones make_report runs use "
-          f"one OpenMP thread each, {args.jobs} at a time; table at the end). "
-          + ("Quick mode: coarse resolutions and short times only; its numbers show that the pipeline works, "
-             "not the converged answers." if args.quick else ""), "",
+          (f"Report from the stored results, {made}, running nothing" if not plan.runs else
+           f"Plan '{plan.name}', {made} ({len(to_run)} studies run, one OpenMP thread each, {args.jobs} at a time; the "
+           "others reused or stored)")
+          + f"; the studies behind it took {study_hours:.1f} hours of wall time in all (table at the end). "
+          + ("Quick plan: coarse resolutions and short times only; its numbers show that the pipeline works, "
+             "not the converged answers. " if plan.quick else "")
+          + ("The pipeline plan runs one surface-tension model (csf). " if plan.one_model else "")
+          + (f"No stored result of: {', '.join(missing)} (their sections are left out or say so)." if missing else ""), "",
           stale_note(used, fingerprint), "",
           "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
@@ -397,13 +484,17 @@ def main():
     md += [(out / "three_phase.md").read_text(), ""]
     md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
            "![energy](static_interface_energy.png)", ""]
-    md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]
-    md += [f"![{p.stem}]({p.name})" for p in sorted(out.glob("geometry_circle_*.png"))] + [""]
+    if geometry:
+        md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]
+    md += [f"![{p.stem}]({p.name})" for p in sorted(out.glob("geometry_circle_*.png"))] + [""] if geometry else []
     md += accuracy_cost
     md += stability
     md += speed_precision
     md += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]
     text = "\n".join(md) + "\n"
+    unmade = [f for f in linked_figures(text) if not (out / f).exists()]
+    if unmade:
+        sys.exit(f"make_report: the report links figures that were not made: {', '.join(unmade)}")
     (out / "report.md").write_text(text)
     write_html(text, out / "report.html")
     print(f"make_report: wrote {out / 'report.md'} and {out / 'report.html'} in {elapsed:.0f} s", flush=True)

@@ -10,8 +10,10 @@ build/verification/geometry_convergence --out DIR, and writes into OUT:
   geometry_table.md                          errors and observed orders for quintic and cubic,
                                              hdx 1.0 and 1.5, on the circle (lattice, jittered,
                                              rings), for the chosen normal and curvature forms
-Only rows with reliable_eps = --eps (default 0.01) are used.
+Only rows with reliable_eps = --eps (default 0.01) are used; figures of the --shapes given (default:
+every shape in the table; the report shows the circle's, about 4 s each).
 Usage: plot_geometry_convergence.py DIR OUT [--normal difference] [--curvature morris_corrected] [--eps 0.01]
+                                    [--shapes circle,sine,...]
 """
 import argparse
 import os
@@ -150,12 +152,16 @@ def main():
     parser.add_argument("--normal", default="difference")
     parser.add_argument("--curvature", default="morris_corrected")
     parser.add_argument("--eps", type=float, default=0.01)
+    parser.add_argument("--shapes", help="comma-separated shapes to plot (default: all)")
     args = parser.parse_args()
     rows = [r for r in read_rows(os.path.join(args.dir, "geometry_errors.csv")) if float(r["reliable_eps"]) == args.eps]
     orders = [o for o in read_rows(os.path.join(args.dir, "geometry_orders.csv")) if float(o["reliable_eps"]) == args.eps]
     os.makedirs(args.out, exist_ok=True)
     written = [table(rows, orders, args.normal, args.curvature, args.out)]
-    for shape in sorted({r["shape"] for r in rows}):
+    shapes = sorted({r["shape"] for r in rows})
+    for shape in args.shapes.split(",") if args.shapes else shapes:
+        if shape not in shapes:
+            parser.error(f"no rows of shape '{shape}' (the table has {', '.join(shapes)})")
         for subset in ("reliable", "near"):
             written.append(plot(rows, shape, args.normal, args.curvature, subset, args.out))
     for path in written:

@@ -130,11 +130,12 @@ def main():
     build = args.build.resolve()
     out = (args.out or build / "scorecard").resolve()
     lock = threading.Lock()
+    mode = make_report.PLANS["quick" if args.quick else "full"]  # the studies' short or whole versions
     plan = [(model, s, out / model / s.name) for model in args.models for s in studies(model, args.quick)]
-    pending = [(m, s, d) for m, s, d in plan if not make_report.reusable(s, build, d, args.quick)]
+    pending = [(m, s, d) for m, s, d in plan if not make_report.reusable(s, build, d, mode)]
     print(f"scorecard: {len(plan)} runs, {len(pending)} to run into {out}", flush=True)
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        statuses = list(pool.map(lambda p: make_report.run_study(p[1], build, p[2], args.quick, lock), pending))
+        statuses = list(pool.map(lambda p: make_report.run_study(p[1], build, p[2], mode, lock), pending))
     if any(statuses):
         sys.exit(f"scorecard: a run failed (logs in {out}/MODEL/NAME.log)")
 

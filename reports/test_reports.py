@@ -96,17 +96,17 @@ class Reuse(unittest.TestCase):
         os.utime(program, (past, past))
         entry = make_report.Study("rod", "morris_equilibrium_rod", "morris_study", ["equilibrium_rod", "{dir}"])
         folder = tmp / "rod"
-        command = " ".join(entry.command(tmp, folder, False))
+        command = " ".join(entry.command(tmp, folder, make_report.PLANS['full']))
         study(folder, [], command=command)
-        self.assertTrue(make_report.reusable(entry, tmp, folder, False))
+        self.assertTrue(make_report.reusable(entry, tmp, folder, make_report.PLANS['full']))
         study(folder, [], command=command + " --quick")
-        self.assertFalse(make_report.reusable(entry, tmp, folder, False))
+        self.assertFalse(make_report.reusable(entry, tmp, folder, make_report.PLANS['full']))
         study(folder, [], status="running", command=command)
-        self.assertFalse(make_report.reusable(entry, tmp, folder, False))
+        self.assertFalse(make_report.reusable(entry, tmp, folder, make_report.PLANS['full']))
         study(folder, [], command=command)
         os.utime(program, None)  # rebuilt after the result
         os.utime(folder / "provenance.json", (past, past))
-        self.assertFalse(make_report.reusable(entry, tmp, folder, False))
+        self.assertFalse(make_report.reusable(entry, tmp, folder, make_report.PLANS['full']))
 
 
 def run(config, n, error, wall, work=None, cpu=None):
