@@ -394,11 +394,11 @@ def main():
         parser.error("--build and --out are needed (or --section)")
     build, out = args.build.resolve(), args.out.resolve()
     plan = studies(args.case, args)
-    pending = [s for s in plan if not make_report.reusable(s, build, out / s.name, False)]
+    pending = [s for s in plan if not make_report.reusable(s, build, out / s.name, make_report.PLANS['full'])]
     print(f"accuracy_cost: {len(plan)} runs, {len(pending)} to run", flush=True)
     lock = threading.Lock()
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        list(pool.map(lambda s: make_report.run_study(s, build, out / s.name, False, lock), pending))
+        list(pool.map(lambda s: make_report.run_study(s, build, out / s.name, make_report.PLANS['full'], lock), pending))
     if not args.no_report:
         cases = [c for c in CASES if STUDY_OF[c] == STUDY_OF[args.case]]
         for case in cases:
