@@ -37,5 +37,8 @@ add_test(NAME report.stale_results
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/results_provenance.py --stale --build ${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.stale_results PROPERTIES LABELS report PASS_REGULAR_EXPRESSION "stored study results are stale")
+# make_report --regenerate end to end: a time budget spreads it, a stopped one resumes, a stale result is replaced.
+add_test(NAME report.regenerate COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_regenerate.py ${CMAKE_BINARY_DIR})
+set_tests_properties(report.regenerate PROPERTIES LABELS report PROCESSORS 2)
 add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)

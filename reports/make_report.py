@@ -2,7 +2,7 @@
 """Writes the verification report from study results: stored ones by default, or after running a plan.
 
     make_report.py --build BUILD --out OUT [--plan stored|pipeline|quick|full] [--results DIR] [--jobs N]
-                   [--dry-run]
+                   [--dry-run] [--regenerate [--budget-minutes M]] [--studies A,B,...]
 
 --plan stored (the default; `make report`): the report from the stored results in --results (default
 reports/results: any folder below it whose provenance.json names a study), running nothing; a study
@@ -15,6 +15,13 @@ and its time estimate (from earlier results of each study) are printed before an
 --dry-run stops there. --plan pipeline (ctest report.pipeline): the quick plan with one
 surface-tension model (csf) wherever a study takes --model: a check that every study program,
 section and the report work together, in a few minutes.
+--regenerate (with a plan that runs and --results DIR): the studies whose results in DIR are stale (their
+physics fingerprint is not the build's, or they have none) or missing are rerun, and each record's new
+results are stored as DIR/NAME (the study's name), replacing the stale folders of that record; a result built
+from an uncommitted tree is never stored into reports/results. --budget-minutes M: only the records whose
+estimated time fits in M minutes (at least one), so a regeneration can be spread over several invocations; each
+invocation goes on where the last stopped (complete studies in OUT/studies are reused, current stored ones
+kept). --studies A,B: only these studies of the plan.
 Studies run --jobs at a time (one OpenMP thread each), their output lines prefixed by their name,
 into OUT/studies/NAME/ (sphst-study/1, reports/SCHEMA.md). Writes OUT/report.md and OUT/report.html
 with the figures beside them; it stops with an error rather than link a figure it did not make.
@@ -24,6 +31,7 @@ import concurrent.futures
 import re
 import dataclasses
 import datetime
+import gzip
 import itertools
 import json
 import os
@@ -215,6 +223,11 @@ def demote_to(markdown, level):
     return demote(markdown, max(0, level - first))
 
 
+# The sections written by reports/NAME_report.py OUT DIRS (OUT/NAME.md), in the report's order after the claims
+# (static_interface comes after them, demoted).
+SECTIONS = ("static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic", "three_phase")
+
+
 def run_sections(commands, jobs):
     """Runs the section scripts [(script, arguments)] of reports/, `jobs` at a time (each writes its own files)."""
     def run(command):
@@ -371,9 +384,65 @@ def earlier_seconds(directories):
     return None
 
 
-def print_plan(plan, to_run, out, jobs):
-    """The studies about to run and the time they are expected to take (from earlier results in OUT/studies)."""
-    estimates = {s.name: earlier_seconds([out / "studies" / s.name]) for s in to_run}
+def estimates_of(to_run, replaced, out, plan):
+    """{study name: expected CPU seconds or None}: from an earlier result in OUT/studies, else (a study of a record
+    being regenerated alone) from the stored result it replaces."""
+    estimates = {}
+    for s in to_run:
+        earlier = replaced.get(s.record_name(plan.quick), [])
+        alone = len([t for t in STUDIES if t.record_name(plan.quick) == s.record_name(plan.quick)]) == 1
+        estimates[s.name] = earlier_seconds([out / "studies" / s.name] + (earlier if alone else []))
+    return estimates
+
+
+def over_budget(to_run, replaced, out, plan, minutes, jobs):
+    """The records left out of a regeneration so that the estimated wall time of the rest fits in `minutes` (records
+    in plan order; the first is always kept; a record with an unknown estimate is kept only as the first)."""
+    estimates, used, later = estimates_of(to_run, replaced, out, plan), 0.0, set()
+    records = list(dict.fromkeys(s.record_name(plan.quick) for s in to_run))
+    for i, record in enumerate(records):
+        times = [estimates[s.name] for s in to_run if s.record_name(plan.quick) == record]
+        cost = None if None in times else sum(times) / max(1, jobs)
+        if i > 0 and (cost is None or used + cost > 60 * minutes):
+            later.add(record)
+        else:
+            used += cost or 0
+    return later
+
+
+def store_results(plan_studies, replaced, out, results, plan, used):
+    """Stores the new results of the regenerated records in RESULTS/NAME (each study's name), replacing the stale
+    folders of the same record; series tables over 1 MB gzipped (every reader takes both). Refuses a result built
+    from an uncommitted tree when RESULTS is the repository's reports/results. Returns the stored results anew."""
+    for record, old in replaced.items():
+        studies = [s for s in plan_studies if s.record_name(plan.quick) == record]
+        new = [out / "studies" / s.name for s in studies]
+        if not all((read_record(d) or {}).get("status") == "complete" for d in new):
+            continue
+        dirty = [d for d in new if read_record(d)["provenance"]["git_commit"].endswith("-dirty")]
+        if dirty and results.resolve() == MEASUREMENTS.resolve():
+            print(f"make_report: not stored (built from an uncommitted tree: commit, rebuild, rerun): {record}", flush=True)
+            continue
+        for directory in old:
+            shutil.rmtree(directory)
+        for study, directory in zip(studies, new):
+            target = results / study.name
+            if target.exists():
+                shutil.rmtree(target)
+            shutil.copytree(directory, target)
+            for table in target.glob("*.csv"):
+                if table.stat().st_size > 1 << 20:
+                    with open(table, "rb") as f, gzip.open(table.with_name(table.name + ".gz"), "wb") as g:
+                        shutil.copyfileobj(f, g)
+                    table.unlink()
+            used[study.name] = ("regenerated", target, group(study))
+        print(f"make_report: stored {record} in {results} ({len(new)} results, replacing {len(old)} stale)", flush=True)
+    return stored_results(results)
+
+
+def print_plan(plan, to_run, out, jobs, replaced):
+    """The studies about to run and the time they are expected to take (from earlier results)."""
+    estimates = estimates_of(to_run, replaced, out, plan)
     known = [t for t in estimates.values() if t is not None]
     print(f"make_report: plan '{plan.name}': {len(to_run)} studies to run, {jobs} at a time"
           + (f"; estimated {sum(known):.0f} s of CPU, about {sum(known) / max(1, min(jobs, len(to_run))) / 60:.1f} min"
@@ -399,8 +468,16 @@ def main():
                         "reports/results)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--dry-run", action="store_true", help="print the plan and its time estimate, run nothing")
+    parser.add_argument("--regenerate", action="store_true",
+                        help="rerun the studies whose results in --results are stale or missing and store the new ones there")
+    parser.add_argument("--budget-minutes", type=float,
+                        help="with --regenerate: only the studies whose estimated time fits (at least one); the next "
+                             "invocation goes on with the rest")
+    parser.add_argument("--studies", help="comma-separated study names (make_report.STUDIES): only these")
     args = parser.parse_args()
     plan = PLANS[args.plan]
+    if args.regenerate and not (plan.runs and args.results):
+        parser.error("--regenerate needs a plan that runs (quick, full, pipeline) and --results")
     build, out = args.build.resolve(), args.out.resolve()
     results = args.results or (MEASUREMENTS if plan.name == "stored" else None)
     if results and not results.is_absolute() and not results.exists():
@@ -408,26 +485,45 @@ def main():
     start = time.time()
     fingerprint = current_fingerprint(build)
     stored = stored_results(results)
-    used, to_run, missing = {}, [], []
-    for study in STUDIES if not plan.quick else [s for s in STUDIES if s.quick_args is not None]:
-        record = study.record_name(plan.quick)
-        if record in stored:
-            for directory in stored[record]:
-                used[f"{record} ({directory.name})"] = ("stored", directory, group(study))
+    only = set(args.studies.split(",")) if args.studies else None
+    plan_studies = [s for s in STUDIES if (not plan.quick or s.quick_args is not None) and (only is None or s.name in only)]
+    used, to_run, missing, replaced = {}, [], [], {}
+    by_record = {}
+    for study in plan_studies:  # in plan order
+        by_record.setdefault(study.record_name(plan.quick), []).append(study)
+    for record, studies in by_record.items():
+        folders = stored.get(record, [])
+        if folders and not (args.regenerate and freshness([read_record(d) for d in folders], fingerprint) == "stale"):
+            for directory in folders:
+                used[f"{record} ({directory.name})"] = ("stored", directory, group(studies[0]))
             continue
-        directory = out / "studies" / study.name
-        if not plan.runs:
-            missing.append(study.name)
-        elif reusable(study, build, directory, plan):
-            used[study.name] = ("reused", directory, group(study))
-        else:
-            to_run.append(study)
-            used[study.name] = ("run now", directory, group(study))
-    plan_studies = [s for s in STUDIES if (not plan.quick or s.quick_args is not None) and s.name not in missing]
+        replaced[record] = folders  # --regenerate: the stale results the new ones replace
+        for study in studies:
+            directory = out / "studies" / study.name
+            if not plan.runs:
+                missing.append(study.name)
+            elif reusable(study, build, directory, plan):
+                used[study.name] = ("reused", directory, group(study))
+            else:
+                to_run.append(study)
+                used[study.name] = ("run now", directory, group(study))
+    if args.regenerate and args.budget_minutes is not None:
+        later = over_budget(to_run, replaced, out, plan, args.budget_minutes, args.jobs)
+        to_run = [s for s in to_run if s.record_name(plan.quick) not in later]
+        for study in plan_studies:
+            record = study.record_name(plan.quick)
+            if record in later:
+                used.pop(study.name, None)
+                for directory in replaced.pop(record):
+                    used[f"{record} ({directory.name})"] = ("stored", directory, group(study))
+        if later:
+            print(f"make_report: left for the next invocation (over the {args.budget_minutes:g}-minute budget): "
+                  f"{', '.join(sorted(later))}", flush=True)
+    plan_studies = [s for s in plan_studies if s.name not in missing]
     print(f"make_report: {plan.name} report into {out}: {len(used) - len(to_run)} results stored or reused"
           + (f"; no stored result of {len(missing)} studies (left out: {', '.join(missing)})" if missing else ""), flush=True)
     if to_run:
-        print_plan(plan, to_run, out, args.jobs)
+        print_plan(plan, to_run, out, args.jobs, replaced)
     if args.dry_run:
         return
     lock = threading.Lock()
@@ -437,23 +533,24 @@ def main():
     failed = [name for name, status in statuses.items() if status != 0]
     if failed:
         sys.exit(f"make_report: studies failed: {', '.join(failed)} (logs: {out / 'studies'}/NAME.log)")
+    if args.regenerate:
+        stored = store_results(plan_studies, replaced, out, results, plan, used)
     out.mkdir(parents=True, exist_ok=True)
 
     section_dirs = {}
     for study in plan_studies:
         record = study.record_name(plan.quick)
-        directories = stored.get(record) or [out / "studies" / study.name]
+        directories = [out / "studies" / study.name] if record in replaced else stored.get(record, [])
         section_dirs.setdefault(study.section, [])
         section_dirs[study.section] += [d for d in directories if d not in section_dirs[study.section]]
     for section in ("geometry", "static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic",
                     "three_phase"):
         section_dirs.setdefault(section, [])
     geometry = section_dirs["geometry"][:1]
-    for stale_output in ("stability_map.md", "precision.md"):  # sections that may not run this time
-        (out / stale_output).unlink(missing_ok=True)
+    for section in SECTIONS + ("stability_map", "precision", "geometry_table"):  # sections that may not run this time
+        (out / f"{section}.md").unlink(missing_ok=True)
     commands = [("plot_geometry_convergence.py", [geometry[0], out, "--shapes", "circle"])] if geometry else []  # the figures shown
-    commands += [(f"{section}_report.py", [out] + section_dirs[section]) for section in
-                 ("static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic", "three_phase")]
+    commands += [(f"{section}_report.py", [out] + section_dirs[section]) for section in SECTIONS if section_dirs[section]]
     commands += accuracy_cost_commands(out, section_dirs) + stability_commands(out, section_dirs.get("stability", []))
     commands += precision_commands(out)
     run_sections(commands, args.jobs)
@@ -476,14 +573,12 @@ def main():
           stale_note(used, fingerprint), "",
           "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
-    md += ["", (out / "morris.md").read_text(), ""]
-    md += [(out / "sphere.md").read_text(), ""]
-    md += [(out / "capillary_wave.md").read_text(), ""]
-    md += [(out / "density_ratio.md").read_text(), ""]
-    md += [(out / "hydrostatic.md").read_text(), ""]
-    md += [(out / "three_phase.md").read_text(), ""]
-    md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
-           "![energy](static_interface_energy.png)", ""]
+    md += [""]
+    for section in SECTIONS[1:]:
+        md += [(out / f"{section}.md").read_text(), ""] if (out / f"{section}.md").exists() else []
+    if (out / "static_interface.md").exists():
+        md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
+               "![energy](static_interface_energy.png)", ""]
     if geometry:
         md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]
     md += [f"![{p.stem}]({p.name})" for p in sorted(out.glob("geometry_circle_*.png"))] + [""] if geometry else []
