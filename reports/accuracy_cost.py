@@ -43,6 +43,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from figures import display_name  # noqa: E402
 
 import make_report  # noqa: E402
 from morris_numbers import damped_fit, viscous_reference  # noqa: E402
@@ -330,7 +331,7 @@ def plot(case, ok, time, path):
                     if chosen:
                         ax.scatter([p[cost] for p in chosen], [p["error"] for p in chosen], marker=marker, alpha=0.8,
                                    color=f"C{i}" if converging else "none", edgecolors=f"C{i}",
-                                   label=f"{first}, {kernel}" + ("" if converging else " (not converging)"))
+                                   label=f"{display_name(first)}, {display_name(kernel)}" + ("" if converging else " (not converging)"))
         front = pareto(ok, cost)
         ax.step([p[cost] for p in front], [p["error"] for p in front], "k-", where="post", lw=1, label="Pareto front")
         ax.scatter([p[cost] for p in front], [p["error"] for p in front], s=90, facecolors="none", edgecolors="k", lw=0.8)

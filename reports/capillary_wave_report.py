@@ -20,7 +20,8 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 from analytic import prosperetti_amplitude  # noqa: E402
-from figures import finish, plt  # noqa: E402
+from convergence import observed_order  # noqa: E402
+from figures import display_name, finish, plt  # noqa: E402
 from study_io import read_runs_of, section_arguments  # noqa: E402
 
 MODELS = ("csf", "singularity_free", "stress")
@@ -33,11 +34,11 @@ def read_runs(folders):
 
 
 def observed_orders(errors):
-    """[(n_coarse, n_fine, order)] between successive resolutions of one model: log2 of the error ratio
-    (the resolutions double)."""
+    """[(n_coarse, n_fine, order)] between successive resolutions of one model (convergence.observed_order; no
+    entry where there is no order)."""
     ns = sorted(errors)
-    return [(a, b, math.log(errors[a] / errors[b]) / math.log(b / a)) for a, b in zip(ns, ns[1:])
-            if errors[a] > 0 and errors[b] > 0]
+    orders = [(a, b, observed_order(errors[a], errors[b], a, b).value) for a, b in zip(ns, ns[1:])]
+    return [(a, b, order) for a, b, order in orders if order is not None]
 
 
 def by_model(runs):
@@ -98,8 +99,8 @@ def section(runs):
            f"in both fluids, nu = {p['nu']:.5f} (Laplace number {1 / p['nu'] ** 2:.0f}), c = 10, quintic hdx 1.5, "
            f"omega0 = {omega0:.3f}, runs to t = {', '.join(f'{t:g}' for t in ends)}. The amplitude is the first sine mode of the band's indicator, "
            "(2/L) sum V sin(kx); the error is the rms over the samples of (a - a_Prosperetti) / a0 (reference/analytic.py, "
-           "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log2 of the error ratio of successive "
-           "resolutions.", "",
+           "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log(e_coarse / e_fine) / log(n_fine / n_coarse) "
+           "between successive resolutions, none where the error does not fall (reports/convergence.py).", "",
            "| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | steps "
            "| wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
     findings = []
@@ -162,8 +163,9 @@ def plot(runs, out):
             row = table[model][(n, t_end)]
             series = runs[(row["label"], t_end)][1]
             ax.plot([float(s["t"]) for s in series], [float(s["amplitude"]) / float(row["a0"]) for s in series], lw=1,
-                    label=f"{model}, {n} per wavelength (to t = {t_end:g})")
+                    label=f"{display_name(model)}, {n} per wavelength (to t = {t_end:g})")
         ax.set_ylabel("a(t) / a0")
+        ax.set_title(f"{display_name(model)}: interface amplitude against Prosperetti (1981)", fontsize=9)
         ax.legend(fontsize=7, loc="upper right")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t")

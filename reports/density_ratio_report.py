@@ -17,7 +17,8 @@ from collections import defaultdict
 
 import numpy as np
 
-from figures import finish, plt
+from convergence import order_text
+from figures import display_name, finish, plt
 from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
 from morris_tables import table
@@ -59,8 +60,7 @@ def observed_orders(runs, error, what):
     for (model, form), group in groups.items():
         for coarse, fine in zip(group, group[1:]):
             e_c, e_f = error(coarse), error(fine)
-            order = (f"{math.log(abs(e_c / e_f)) / math.log(fine.n / coarse.n):.3g}" if e_c * e_f > 0 and abs(e_f) < abs(e_c)
-                     else "none")
+            order = order_text(e_c, e_f, coarse.n, fine.n)
             lines.append(f"{what}, {model} [{form}]: error {percent(e_c)} % → {percent(e_f)} % from {coarse.n} to "
                          f"{fine.n} across, observed order {order}.")
     return lines
@@ -142,7 +142,7 @@ def plot_static(runs, path):
             if r is not None:
                 ax.plot(r.series["t"], r.series["pressure_jump"], style, lw=1, label=f"1:{ratio:g}, {r.n} across")
         ax.axhline(expected_jump(runs[0]), color="k", lw=1, ls=":", label="σ/R")
-        ax.set(title=f"{model}: number density", xlabel="t", ylabel="Δp")
+        ax.set(title=f"{display_name(model)}: number density", xlabel="t", ylabel="Δp")
         ax.set_ylim(0, 2.5 * expected_jump(runs[0]))
     finish(fig, path, [ax for ax, _ in axes])
 
@@ -155,7 +155,7 @@ def plot_oscillation(runs, path):
                 t0, d = inviscid_period(r), r.series["deformation"]
                 ax.plot(r.series["t"] / t0, d / np.max(np.abs(d)), style, lw=1, label=f"1:{ratio:g}, {r.n} across")
         ax.plot(np.linspace(0, 3, 300), np.sin(2 * np.pi * np.linspace(0, 3, 300)), "k:", lw=1, label="sin(2π t/T0)")
-        ax.set(title=f"{model}: number density", xlabel="t / T0 (each run's own)", ylabel="D / max abs(D)")
+        ax.set(title=f"{display_name(model)}: number density", xlabel="t / T0 (each run's own)", ylabel="D / max abs(D)")
     finish(fig, path, [ax for ax, _ in axes])
 
 

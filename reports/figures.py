@@ -14,3 +14,14 @@ def finish(fig, path, axes=(), dpi=120, legend_size=8):
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
+
+
+# What a figure calls a model, kernel or form (its scene name otherwise: tables keep the scene names).
+DISPLAY_NAMES = {"csf": "CSF", "stress": "stress tensor", "singularity_free": "singularity-free",
+                 "cubic": "cubic spline", "quintic": "quintic spline", "wendland_c2": "Wendland C2",
+                 "wendland_c4": "Wendland C4", "gaussian": "Gaussian", "morris_corrected": "Morris corrected",
+                 "adami2010": "Adami 2010", "fixed_hdx": "fixed h/dx", "fixed_h": "fixed h"}
+
+
+def display_name(name):
+    return DISPLAY_NAMES.get(name, name)

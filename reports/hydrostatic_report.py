@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from convergence import observed_order
 from figures import finish, plt
 from morris_tables import table
 from study_io import read_runs_of, section_arguments
@@ -37,7 +38,8 @@ def orders(runs, column):
         for coarse, fine in zip(rows, rows[1:]):
             e_c, e_f = float(coarse[column]), float(fine[column])
             ratio = float(coarse["dx"]) / float(fine["dx"])
-            order = fmt(math.log(e_c / e_f) / math.log(ratio)) if e_c > 0 and e_f > 0 else "–"
+            order = observed_order(e_c, e_f, 1.0, ratio).value  # n = 1/dx: the ratio of the spacings
+            order = fmt(order) if order is not None else "–"
             lines.append((t_end, coarse["dx"], fine["dx"], e_c, e_f, order))
     return lines
 

@@ -43,6 +43,7 @@ import threading
 import time
 
 import claims
+from report_layout import move_long_tables, with_contents
 from study_io import current_fingerprint, read_record, read_rows, record_fingerprint, table_path
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
@@ -223,6 +224,8 @@ def demote_to(markdown, level):
     return demote(markdown, max(0, level - first))
 
 
+CLAIMS_HEADING = "## Claims: what the seed report and Morris (2000) concluded, and what we measured"  # the first section
+
 # The sections written by reports/NAME_report.py OUT DIRS (OUT/NAME.md), in the report's order after the claims
 # (static_interface comes after them, demoted).
 SECTIONS = ("static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic", "three_phase")
@@ -315,7 +318,7 @@ def speed_precision_section(out):
     """The stored speed measurements (reports/results/speed: benchmarks/loop_bound.py's tables) and the precision
     study (reports/results/precision, rendered by precision_study.py --section): measurements of one machine on one
     day, shown as stored, never rerun by make_report."""
-    speed, precision = MEASUREMENTS / "speed", MEASUREMENTS / "precision"
+    speed = MEASUREMENTS / "speed"
     if not (out / "precision.md").exists():
         return []
     lines = ["## Speed and precision (stored measurements)", "",
@@ -571,7 +574,7 @@ def main():
           + ("The pipeline plan runs one surface-tension model (csf). " if plan.one_model else "")
           + (f"No stored result of: {', '.join(missing)} (their sections are left out or say so)." if missing else ""), "",
           stale_note(used, fingerprint), "",
-          "## Claims: what the seed report and Morris (2000) concluded, and what we measured", ""]
+          CLAIMS_HEADING, ""]
     md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
     md += [""]
     for section in SECTIONS[1:]:
@@ -585,8 +588,9 @@ def main():
     md += accuracy_cost
     md += stability
     md += speed_precision
-    md += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]
-    text = "\n".join(md) + "\n"
+    lines, _ = move_long_tables("\n".join(md).splitlines(), out)  # the sections' texts in lines; provenance stays whole
+    lines += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]
+    text = "\n".join(with_contents(lines, CLAIMS_HEADING)) + "\n"
     unmade = [f for f in linked_figures(text) if not (out / f).exists()]
     if unmade:
         sys.exit(f"make_report: the report links figures that were not made: {', '.join(unmade)}")

@@ -7,6 +7,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from figures import display_name  # noqa: E402
 import numpy as np  # noqa: E402
 
 from morris_runs import INVISCID_MU_LIMIT, MODELS, NOT_AVAILABLE, by_model  # noqa: E402
@@ -23,7 +24,7 @@ def plot_rod_jump(runs, path, title="Equilibrium rod"):
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for i, (model, model_runs) in enumerate(by_model(runs).items()):
         usable = [r for r in model_runs if math.isfinite(jump_error(r))]
-        left.plot([r.n for r in usable], [r.num("pressure_jump") for r in usable], "o-", color=f"C{i}", label=model)
+        left.plot([r.n for r in usable], [r.num("pressure_jump") for r in usable], "o-", color=f"C{i}", label=display_name(model))
         right.loglog([r.num("dx") for r in usable], [abs(jump_error(r)) for r in usable], "o-", color=f"C{i}",
                      label=model)
     left.axhline(expected_jump(runs[0]), color="k", ls="--", label=f"{L} = {fmt(expected_jump(runs[0]))}")
@@ -56,7 +57,7 @@ def plot_parasitic(runs, path, title="Equilibrium rod"):
         for r in (r for r in model_runs if r.series):
             ax.semilogy(r.series["t"], r.series["max_speed"], color=colours[r.n], lw=1, label=f"{r.n} across")
         add_capillary_axis(ax, model_runs)
-        ax.set(title=f"{model}", xlabel="t")
+        ax.set(title=display_name(model), xlabel="t")
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("max abs(v) over the particles")
@@ -82,7 +83,7 @@ def plot_square(runs, path):
     for r in (r for r in runs if r.series):
         colour, style = f"C{MODELS.index(r.model) if r.model in MODELS else 3}", styles[r.n]
         for ax, column in zip(axes, ("corner_radius", "equivalent_radius", "pressure_jump")):
-            ax.plot(r.series["t"], r.series[column], style, color=colour, lw=1, label=f"{r.model} {r.n} across")
+            ax.plot(r.series["t"], r.series[column], style, color=colour, lw=1, label=f"{display_name(r.model)} {r.n} across")
     for ax, value, name in zip(axes, (radius, radius, jump), ("R", "R", "σ/R")):
         ax.axhline(value, color="k", lw=1, label=f"circle's {name} = {fmt(value)}")
     axes[0].set(ylabel="corner radius: max abs(x - xc)", title="Square droplet: corner radius")
@@ -108,13 +109,13 @@ def plot_oscillation(runs, path, title="Oscillating rod"):
                 ax.plot(r.series["t"], normalised_deformation(r), color=colours[r.n], lw=1, label=f"{r.n} across")
             mark_half_periods(ax, t0, runs[0].num("t_final"))
             add_viscous_envelope(ax, [r for r in model_runs if r.mu == mu])
-            ax.set(title=f"{model}, μ = {fmt(mu)}", ylabel="D / max abs(D) over t ≤ T0")
+            ax.set(title=f"{display_name(model)}, μ = {fmt(mu)}", ylabel="D / max abs(D) over t ≤ T0")
         for r in (r for r in model_runs if r.series):
             style = "-" if r.mu <= INVISCID_MU_LIMIT else "--"
             row[-1].plot(r.series["t"], r.series["x_semi_axis"], style, color=colours[r.n], lw=1,
                          label=f"{r.n} across, μ {fmt(r.mu)}")
         row[-1].axhline(runs[0].num("radius"), color="k", lw=1, label="R")
-        row[-1].set(title=f"{model}: x semi-axis", ylabel="half the x-extent of the drop")
+        row[-1].set(title=f"{display_name(model)}: x semi-axis", ylabel="half the x-extent of the drop")
         for ax in row:
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)

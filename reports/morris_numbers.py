@@ -11,6 +11,7 @@ from scipy.optimize import curve_fit
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 import analytic  # noqa: E402
+from convergence import order_text  # noqa: E402
 
 try:
     from viscous_rod import viscous_rod_mode  # noqa: E402
@@ -59,17 +60,8 @@ def period_error(run, period):
 
 
 def observed_order(coarse, fine):
-    """Order log(|e_coarse| / |e_fine|) / log(n_fine / n_coarse) of the pressure-jump error."""
-    e_coarse, e_fine = jump_error(coarse), jump_error(fine)
-    if not (math.isfinite(e_coarse) and math.isfinite(e_fine)):
-        return "n/a"
-    ratio = abs(e_coarse / e_fine) if e_fine else math.inf
-    if ratio <= 1:
-        change = "changes sign and grows" if e_coarse * e_fine < 0 else "grows"
-        return f"not convergent (error {change} x{1 / ratio:.3g})"
-    if e_coarse * e_fine < 0:
-        return f"n/a (error changes sign; abs. falls x{ratio:.3g})"
-    return fmt(math.log(ratio) / math.log(fine.n / coarse.n), ".3g")
+    """The observed order of the pressure-jump error between two runs (reports/convergence.py)."""
+    return order_text(jump_error(coarse), jump_error(fine), coarse.n, fine.n)
 
 
 def difference_order(three):

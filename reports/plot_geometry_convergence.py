@@ -3,8 +3,8 @@
 
 Reads DIR/geometry_errors.csv and DIR/geometry_orders.csv written by
 build/verification/geometry_convergence --out DIR, and writes into OUT:
-  geometry_<shape>_<normal>_<curvature>_<subset>.png
-                                             errors against dx (log-log): one row of panels per
+  geometry_<shape>_<normal>_<curvature>_<subset>_<arrangement>.png
+                                             errors against dx (log-log): one figure per particle
                                              arrangement, one panel per metric, one line per
                                              kernel (quintic, cubic), hdx (1.0, 1.5) and series
   geometry_table.md                          errors and observed orders for quintic and cubic,
@@ -23,6 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from figures import display_name  # noqa: E402
 
 from study_io import read_rows  # noqa: E402
 
@@ -44,38 +45,37 @@ def series_key(row):
 
 
 def plot(rows, shape, normal, curvature, subset, out):
+    """One figure per arrangement (2 x 3 panels, one per metric); the paths written."""
     chosen = [r for r in rows if r["shape"] == shape and r["normal"] == normal and r["curvature"] == curvature
               and r["subset"] == subset]
-    arrangements = [a for a in ARRANGEMENTS if any(r["arrangement"] == a for r in chosen)]
-    if not arrangements:
-        return None
     groups = defaultdict(list)
     for r in chosen:
         groups[series_key(r)].append(r)
-    fig, axes = plt.subplots(len(arrangements), len(METRICS), figsize=(4.2 * len(METRICS), 3.6 * len(arrangements)),
-                             squeeze=False)
-    for key, group in sorted(groups.items()):
-        arrangement, kernel, series, hn, hc = key
-        if kernel not in ("quintic", "cubic") or hn != hc or hn not in ("1", "1.5"):
-            continue
-        group.sort(key=lambda r: -float(r["dx"]))
-        dx = [float(r["dx"]) for r in group]
-        style = ("-" if series == "fixed_hdx" else "--") + ("o" if kernel == "quintic" else "s")
-        row = arrangements.index(arrangement)
-        for ax, (metric, label) in zip(axes[row], METRICS):
-            ax.loglog(dx, [relative(r, metric) for r in group], style, markersize=3,
-                      label=f"{kernel} {series} hdx {hn}")
-            ax.set_title(f"{arrangement}: {label}", fontsize=8)
-            ax.set_xlabel("dx", fontsize=8)
-    for row in axes:
-        row[0].legend(fontsize=6)
-    fig.suptitle(f"{shape}: normal {normal}, curvature {curvature}, {subset} particles "
-                 "(solid: fixed hdx, dashed: fixed h)")
-    fig.tight_layout()
-    path = os.path.join(out, f"geometry_{shape}_{normal}_{curvature}_{subset}.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    paths = []
+    for arrangement in [a for a in ARRANGEMENTS if any(r["arrangement"] == a for r in chosen)]:
+        fig, axes = plt.subplots(2, 3, figsize=(12.6, 7.2))
+        for key, group in sorted(groups.items()):
+            of, kernel, series, hn, hc = key
+            if of != arrangement or kernel not in ("quintic", "cubic") or hn != hc or hn not in ("1", "1.5"):
+                continue
+            group.sort(key=lambda r: -float(r["dx"]))
+            dx = [float(r["dx"]) for r in group]
+            style = ("-" if series == "fixed_hdx" else "--") + ("o" if kernel == "quintic" else "s")
+            for ax, (metric, label) in zip(axes.flat, METRICS):
+                ax.loglog(dx, [relative(r, metric) for r in group], style, markersize=3,
+                          label=f"{display_name(kernel)}, {display_name(series)}, hdx {hn}")
+                ax.set_title(label, fontsize=9)
+                ax.set_xlabel("dx", fontsize=8)
+                ax.grid(alpha=0.3, which="both")
+        axes.flat[0].legend(fontsize=7)
+        fig.suptitle(f"{shape}, {arrangement} particles: normal {normal}, curvature {curvature}, {subset} particles "
+                     "(solid: fixed h/dx, dashed: fixed h)", fontsize=10)
+        fig.tight_layout()
+        path = os.path.join(out, f"geometry_{shape}_{normal}_{curvature}_{subset}_{arrangement}.png")
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
+    return paths
 
 
 def table(rows, orders, normal, curvature, out):
@@ -163,7 +163,7 @@ def main():
         if shape not in shapes:
             parser.error(f"no rows of shape '{shape}' (the table has {', '.join(shapes)})")
         for subset in ("reliable", "near"):
-            written.append(plot(rows, shape, args.normal, args.curvature, subset, args.out))
+            written += plot(rows, shape, args.normal, args.curvature, subset, args.out)
     for path in written:
         if path:
             print("wrote", path)

@@ -31,6 +31,7 @@ import threading
 
 import make_report
 from compare import as_number as number
+from convergence import observed_order
 from morris_runs import summary_rows
 from study_io import read_rows, table_path
 
@@ -94,8 +95,8 @@ def scores(model, morris, static, quick):
     return {
         "rod jump error, coarse": errors[0],
         "rod jump error, 50 across": errors[1] if len(errors) > 1 else None,
-        "rod observed order": (math.log2(abs(errors[0]) / abs(errors[1]))
-                               if len(errors) > 1 and None not in errors and errors[1] != 0 else None),
+        "rod observed order": (observed_order(errors[0], errors[1], 25, 50).value
+                               if len(errors) > 1 and None not in errors else None),
         "rod capillary number (finest)": f(rods[-1], "capillary_number"),
         "square jump error, 40 across": (f(square, "pressure_jump") / f(square, "pressure_jump_expected") - 1) if square else None,
         "square equivalent radius error": (f(square, "equivalent_radius") / square_radius - 1) if square else None,

@@ -12,6 +12,7 @@ sphere_oscillation.png. The tables and figures are the Morris report's, with 3D 
 """
 import math
 
+from convergence import order_text
 from morris_figures import plot_oscillation, plot_parasitic, plot_rod_jump
 from morris_numbers import damped_fit, fmt, inviscid_period, jump_error, percent, period_error
 from morris_runs import SPHERE_CASES, by_model, read_runs, runs_of
@@ -23,18 +24,15 @@ DEFORMATION_3D = "D = <x²> - (<y²> + <z²>)/2 (mode 2 about x, in the drop's c
 
 
 def observed_orders(runs, error, what):
-    """Per model, the order log(abs(e_coarse / e_fine)) / log(n_fine / n_coarse) between successive
-    resolutions (resolutions need not be in a constant ratio)."""
+    """Per model, the observed order between successive resolutions (reports/convergence.py)."""
     lines = []
     for model, model_runs in by_model(runs).items():
         usable = [r for r in model_runs if math.isfinite(error(r))]
         orders = []
         for coarse, fine in zip(usable, usable[1:]):
             e_c, e_f = error(coarse), error(fine)
-            if e_c * e_f <= 0 or abs(e_f) >= abs(e_c):
-                orders.append(f"{coarse.n}→{fine.n}: none (error {percent(e_c)} → {percent(e_f)} %)")
-            else:
-                orders.append(f"{coarse.n}→{fine.n}: {math.log(abs(e_c / e_f)) / math.log(fine.n / coarse.n):.3g}")
+            orders.append(f"{coarse.n}→{fine.n}: {order_text(e_c, e_f, coarse.n, fine.n)} (error {percent(e_c)} → "
+                          f"{percent(e_f)} %)")
         if orders:
             lines.append(f"{what}, {model}: observed order of the error " + "; ".join(orders) + ".")
     return lines

@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from figures import display_name  # noqa: E402
 
 from study_io import open_table, read_rows, section_arguments# noqa: E402
 
@@ -148,7 +149,7 @@ def main():
                 t, ke = zip(*points)
                 style = "-" if key[1] == "1.5/1.5/1.5" else "--"
                 extra = (f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "")
-                ax.plot(t, [k - ke[0] for k in ke], style, label=f"{key[0]} hdx {key[1][:3]}{extra}")
+                ax.plot(t, [k - ke[0] for k in ke], style, label=f"{display_name(key[0])} hdx {key[1][:3]}{extra}")
             ax.set_title(f"{model}, {title}", fontsize=9)
             ax.grid(alpha=0.3)
             if ax.lines:

@@ -222,6 +222,49 @@ class DensityRatioRuns(unittest.TestCase):
         self.assertEqual((old.rho_in, old.rho_out, old.model), (1.0, 1.0, "csf"))
 
 
+class ObservedOrder(unittest.TestCase):
+    def test_an_error_falling_as_n_to_the_minus_p_has_order_p_and_no_order_otherwise(self):
+        from convergence import observed_order, order_text
+        self.assertAlmostEqual(observed_order(0.04 * 25 ** -2 * 625, 0.04 * 80 ** -2 * 625, 25, 80).value, 2.0, places=12)
+        self.assertAlmostEqual(observed_order(-0.1, -0.05, 1, 2).value, 1.0, places=12)  # the sign is the error's, not the order's
+        self.assertIsNone(observed_order(0.1, -0.01, 25, 50).value)  # brackets the answer
+        self.assertIn("changes sign", observed_order(0.1, -0.01, 25, 50).reason)
+        self.assertIsNone(observed_order(0.01, 0.02, 25, 50).value)
+        self.assertEqual(order_text(0.01, 0.02, 25, 50), "none (the error grows x2)")
+        self.assertIsNone(observed_order(float("nan"), 0.01, 25, 50).value)
+        self.assertIsNone(observed_order(0.0, 0.01, 25, 50).value)
+
+
+class ReportLayout(unittest.TestCase):
+    def test_contents_link_unique_anchors_placed_before_their_headings(self):
+        from report_layout import with_contents
+        lines = ["# Report", "intro", "## A b", "text", "### Sub", "## A b", "#### deep"]
+        out = with_contents(lines, "## A b")
+        self.assertEqual(out[:2], ["# Report", "intro"])
+        self.assertIn("- [A b](#a-b)", out)
+        self.assertIn("  - [Sub](#sub)", out)
+        self.assertIn("- [A b](#a-b-2)", out)
+        self.assertNotIn("deep", "".join(l for l in out if l.startswith("-")))
+        self.assertEqual(out[out.index('<a id="a-b-2"></a>') + 2], "## A b")
+        self.assertLess(out.index("## Contents"), out.index('<a id="a-b"></a>'))
+
+    def test_a_long_table_moves_whole_to_a_csv_and_keeps_its_first_rows(self):
+        import csv
+        from report_layout import KEPT_ROWS, LONG_TABLE_ROWS, move_long_tables
+        tmp = pathlib.Path(tempfile.mkdtemp())
+        rows = [f"| {i} | x{i} |" for i in range(LONG_TABLE_ROWS + 5)]
+        short = ["| a | b |", "|---|---|", "| 1 | 2 |"]
+        lines, files = move_long_tables(["## Long one", "| n | name |", "|---|---|"] + rows + ["after"] + short, tmp)
+        self.assertEqual(files, ["table_1_long-one.csv"])
+        with open(tmp / files[0]) as f:
+            table = list(csv.reader(f))
+        self.assertEqual(table[0], ["n", "name"])
+        self.assertEqual(len(table), LONG_TABLE_ROWS + 6)
+        self.assertEqual(len([l for l in lines if l.startswith("| ") and "x" in l]), KEPT_ROWS)
+        self.assertIn("[table_1_long-one.csv](table_1_long-one.csv)", "\n".join(lines))
+        self.assertEqual(lines[-3:], short)  # a short table stays
+
+
 class Demote(unittest.TestCase):
     def test_a_section_is_shifted_so_its_first_heading_is_at_the_level_asked_and_the_rest_keep_their_depth(self):
         self.assertEqual(make_report.demote_to("# A\ntext\n## B", 2), "## A\ntext\n### B")
@@ -259,9 +302,6 @@ class Provenance(unittest.TestCase):
         self.assertIn("no fingerprint recorded", stale["old"])
 
 
-if __name__ == "__main__":
-    unittest.main()
-
 
 class CapillaryWaveSection(unittest.TestCase):
     """capillary_wave_report.section on made-up summaries: the observed order between resolutions, runs to
@@ -283,3 +323,7 @@ class CapillaryWaveSection(unittest.TestCase):
         self.assertIn("csf (to t = 1): rms error 0.1600, 0.0400 at 32, 64 per wavelength, converging (orders 2.00)", text)
         self.assertIn("stress (to t = 1): rms error 0.5000, 0.8000 at 32, 64 per wavelength: does NOT converge", text)
         self.assertIn("csf (to t = 2): rms error 0.2000 at 32 per wavelength only", text)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -16,7 +16,7 @@ where the study wrote it, OUT_DIR/three_phase_lens.png (the final particles with
 import math
 import pathlib
 
-from figures import finish, plt
+from figures import display_name, finish, plt
 from study_io import read_rows, read_runs_of, section_arguments, table_path
 
 MODELS = ("csf", "singularity_free", "stress")
@@ -137,14 +137,25 @@ def plot_lenses(runs, particles, out):
                 ax.plot(cx + r * np.cos(phi), cy + r * np.sin(phi), "k-", lw=0.6)
             x = np.linspace(0, 1, 2)
             ax.plot(x, float(row["line_y0"]) + float(row["line_slope"]) * x, "k--", lw=0.6)
+            angles = "\n".join(f"phase {k}: {float(row[f'left_{k}_deg']):.1f}° / {float(row[f'right_{k}_deg']):.1f}° "
+                                f"(Neumann {float(row[f'neumann_{k}_deg']):.1f}°)" for k in range(3))
+            ax.text(0.02, 0.02, "inside angle, left / right triple point\n" + angles, transform=ax.transAxes, fontsize=5.5,
+                    va="bottom", bbox={"facecolor": "white", "alpha": 0.8, "lw": 0})
         ax.set_xlim(0.15, 0.85)
         ax.set_ylim(0.25, 0.75)
         ax.set_aspect("equal")
-        ax.set_title(f"{row['sigmas']} {row['model']} n{row['resolution']}", fontsize=8)
+        ax.set(xlabel="x", ylabel="y")
+        ax.set_title(f"{row['sigmas']} coefficients, {display_name(row['model'])}, {row['resolution']} across", fontsize=8)
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(shown):]:
         ax.axis("off")
-    finish(fig, out, dpi=110)
+    handles = [plt.Line2D([], [], ls="", marker="o", ms=4, color=c, label=f"phase {k}") for k, c in enumerate(colours)]
+    handles += [plt.Line2D([], [], color="k", lw=0.6, label="fitted arcs 0/2, 1/2"),
+                plt.Line2D([], [], color="k", lw=0.6, ls="--", label="fitted line 0/1")]
+    fig.legend(handles=handles, loc="upper center", ncol=5, fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
     return True
 
 
@@ -156,7 +167,8 @@ def main():
     plot(runs, out / "three_phase.png")
     if plot_lenses(runs, read_particles(folders), out / "three_phase_lens.png"):
         md += ["Final particles near the lens (phase 0 blue, 1 orange, 2 green), the fitted circles (solid; the "
-               "arcs between the triple points are the lens) and the fitted 0/1 line (dashed):", "",
+               "arcs between the triple points are the lens), the fitted 0/1 line (dashed), and in each panel the angle "
+               "measured inside each phase at the left and right triple points against the Neumann triangle's:", "",
                "![three-phase lens shapes](three_phase_lens.png)", ""]
     (out / "three_phase.md").write_text("\n".join(md))
     print(f"wrote {out / 'three_phase.md'} and {out / 'three_phase.png'}")
