@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "scene/scene_config.hpp"
+#include "scene/scene_keys.hpp"
 #include "scene/scene_document.hpp"
 
 namespace sphst {
@@ -225,6 +226,29 @@ TEST_F(SceneTest, UnknownNestedKey) {
   expect_error(replaced(flat_interface, "c = 20\n", "c = 20\nmuu = 0.1\n"), "phase.1.muu",
                "unknown key (did you mean 'phase.1.mu'?)");
   expect_error(flat_interface + "[extra]\n", "extra", "unknown key");
+}
+
+// A misspelt table or key is named before the missing-key or cross-key error it would cause.
+TEST_F(SceneTest, TyposAreNamedBeforeTheErrorsTheyCause) {
+  expect_error(replaced(flat_interface, "hdx = 1.5", "hdxx = 1.5"), "discretization.hdxx",
+               "unknown key (did you mean 'discretization.hdx'?)");  // not "missing discretization.hdx"
+  const std::string viscous = replaced(replaced(flat_interface, "c = 20\n", "c = 20\nmu = 0.1\n"), "[time]",
+                                       "[physics]\nviscosity = \"morris\"\n\n[time]");
+  ASSERT_NO_THROW(read(viscous));
+  expect_error(replaced(viscous, "[physics]", "[physic]"), "physic.viscosity",
+               "unknown key (did you mean 'physics.viscosity'?)");  // not "phase.1.mu needs viscosity"
+  expect_error(replaced(viscous, "mu = 0.1", "muu = 0.1"), "phase.1.muu", "unknown key (did you mean 'phase.1.mu'?)");
+}
+
+// The list of keys is the reference's: each is documented in docs/scene_reference.md.
+TEST(SceneKeys, EveryKeyIsDocumented) {
+  std::ifstream in(std::string(SPHST_SOURCE_DIR) + "/docs/scene_reference.md");
+  const std::string reference((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(reference.empty());
+  for (std::string_view key : scene_keys) {
+    const std::string name(key.substr(key.rfind('.') == std::string_view::npos ? 0 : key.rfind('.') + 1));
+    EXPECT_NE(reference.find("`" + name + "`"), std::string::npos) << key;
+  }
 }
 
 TEST_F(SceneTest, FirstUnknownKeyInFileOrder) {

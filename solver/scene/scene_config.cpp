@@ -1,5 +1,7 @@
 #include "scene/scene_config.hpp"
 
+#include "scene/scene_keys.hpp"
+
 #include "scene/value_checks.hpp"
 #include "setup/interface_wave_displacement.hpp"
 
@@ -189,6 +191,7 @@ void read_output(SceneDocument& doc, SceneConfig& config) {
 }  // namespace
 
 SceneConfig read_scene_config(SceneDocument& doc) {
+  doc.check_keys_known(scene_keys);  // a typo is named before the errors it causes
   SceneConfig config;
   config.file = doc.file();
   config.dim = integer_in(doc, "dim", 2, 3);

@@ -310,19 +310,73 @@ void SceneDocument::fail(std::string_view key, std::string reason) const {
   throw SceneError(file_, std::string(key), std::move(reason));
 }
 
+namespace {
+
+// The first of the leaves in file order, keys set by overrides (line 0) last; nullptr if none.
+const Leaf* first_in_file_order(const std::vector<Leaf>& leaves) {
+  const auto file_order = [](const Leaf& leaf) { return std::tuple(leaf.at.line == 0, leaf.at.line, leaf.at.column); };
+  const auto first = std::min_element(leaves.begin(), leaves.end(),
+                                      [&](const Leaf& a, const Leaf& b) { return file_order(a) < file_order(b); });
+  return first == leaves.end() ? nullptr : &*first;
+}
+
+// The dot-separated parts of a key, and whether a part is an index into an array of tables.
+std::vector<std::string_view> key_parts(std::string_view key) {
+  std::vector<std::string_view> parts;
+  for (std::size_t start = 0; start <= key.size();) {
+    const std::size_t end = std::min(key.find('.', start), key.size());
+    parts.push_back(key.substr(start, end - start));
+    start = end + 1;
+  }
+  return parts;
+}
+bool is_index(std::string_view part) {
+  return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// A key with each index part replaced by '#' ("phase.1.mu" -> "phase.#.mu").
+std::string key_pattern(std::string_view key) {
+  std::string pattern;
+  for (std::string_view part : key_parts(key)) pattern.append(pattern.empty() ? "" : ".").append(is_index(part) ? "#" : part);
+  return pattern;
+}
+
+// A pattern with its '#' parts replaced by the index parts of key, in order (the suggestion shown for key).
+std::string with_indices_of(std::string_view pattern, std::string_view key) {
+  std::vector<std::string_view> indices = key_parts(key);
+  std::erase_if(indices, [](std::string_view part) { return !is_index(part); });
+  std::string text;
+  std::size_t next = 0;
+  for (std::string_view part : key_parts(pattern)) {
+    const bool substituted = part == "#" && next < indices.size();
+    text.append(text.empty() ? "" : ".").append(substituted ? indices[next++] : part);
+  }
+  return text;
+}
+
+}  // namespace
+
 void SceneDocument::check_all_consumed() const {
   std::vector<Leaf> unknown;
   if (!root_.empty()) collect_leaves(root_, "", unknown);
   std::erase_if(unknown, [this](const Leaf& leaf) { return is_consumed(leaf.key); });
-  if (unknown.empty()) return;
-  // First in file order; keys set by overrides (line 0) last.
-  const auto file_order = [](const Leaf& leaf) {
-    return std::tuple(leaf.at.line == 0, leaf.at.line, leaf.at.column);
-  };
-  const Leaf& first = *std::min_element(unknown.begin(), unknown.end(), [&](const Leaf& a, const Leaf& b) {
-    return file_order(a) < file_order(b);
+  if (const Leaf* first = first_in_file_order(unknown)) fail(first->key, "unknown key" + did_you_mean(first->key, consumed_));
+}
+
+void SceneDocument::check_keys_known(std::span<const std::string_view> known) const {
+  std::vector<Leaf> unknown;
+  if (!root_.empty()) collect_leaves(root_, "", unknown);
+  std::erase_if(unknown, [&](const Leaf& leaf) {  // a known key, or the table of known keys (its reader names a wrong type)
+    const std::string pattern = key_pattern(leaf.key);
+    return std::any_of(known.begin(), known.end(), [&](std::string_view k) {
+      return k == pattern || (k.size() > pattern.size() && k.starts_with(pattern) && k[pattern.size()] == '.');
+    });
   });
-  fail(first.key, "unknown key" + did_you_mean(first.key, consumed_));
+  const Leaf* first = first_in_file_order(unknown);
+  if (!first) return;
+  std::set<std::string, std::less<>> candidates;
+  for (std::string_view pattern : known) candidates.insert(with_indices_of(pattern, first->key));
+  fail(first->key, "unknown key" + did_you_mean(first->key, candidates));
 }
 
 std::string SceneDocument::to_toml() const {

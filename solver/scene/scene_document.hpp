@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -65,6 +66,10 @@ class SceneDocument {
 
   // Throws "unknown key" for the first key (in file order) that no accessor consumed.
   void check_all_consumed() const;
+  // Throws "unknown key" (with "did you mean") for the first key (in file order) that matches
+  // none of `known`, in which '#' stands for any index of an array of tables ("phase.#.mu"); a
+  // value where a table of known keys belongs passes (its reader names the wrong type).
+  void check_keys_known(std::span<const std::string_view> known) const;
 
   // The scene as run (after overrides) as TOML text; parses back to the same table.
   std::string to_toml() const;
