@@ -1,4 +1,4 @@
-# Fuzz targets of the scene reader and the particle CSV reader (README.md here). With SPHST_FUZZ
+# Fuzz targets of the scene reader, its --set overrides and the particle CSV reader (README.md here). With SPHST_FUZZ
 # (Clang): libFuzzer executables and 10-second fuzz tests fuzz.* (labels fuzz, sanitize), each
 # writing new inputs only into a corpus folder of the build tree, the repository corpus read-only.
 # Without it: the same targets linked with replay_main.cpp replay the corpus (fuzz_replay.*, unit).
@@ -32,4 +32,5 @@ function(sphst_fuzz_target name corpus)
 endfunction()
 
 sphst_fuzz_target(scene_reader scene -dict=${CMAKE_CURRENT_SOURCE_DIR}/toml.dict)
+sphst_fuzz_target(scene_override scene_override -dict=${CMAKE_CURRENT_SOURCE_DIR}/toml.dict)
 sphst_fuzz_target(particle_csv particle_csv)
