@@ -17,6 +17,6 @@ foreach(precision IN LISTS SPHST_PRECISIONS)
   add_dependencies(sphst_core${suffix} sphst_build_info)
   vtk_module_autoinit(TARGETS sphst_core${suffix} MODULES ${VTK_LIBRARIES})
 
-  add_executable(sphst${suffix} app/main.cpp app/fingerprint_command.cpp app/geometry_command.cpp app/models_command.cpp)
+  add_executable(sphst${suffix} app/main.cpp app/analyse_command.cpp app/fingerprint_command.cpp app/geometry_command.cpp app/models_command.cpp)
   target_link_libraries(sphst${suffix} PRIVATE sphst_core${suffix} CLI11::CLI11)
 endforeach()

@@ -115,6 +115,12 @@ set_tests_properties(e2e.usage.models PROPERTIES LABELS e2e PASS_REGULAR_EXPRESS
 # coverage and thread independence: test_fingerprint.cpp).
 add_test(NAME e2e.fingerprint COMMAND sphst fingerprint --threads 2)
 set_tests_properties(e2e.fingerprint PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "sphere_stress_quintic [^\n]*\n[0-9a-f]+\n$")
+# `sphst analyse` on a run of the equilibrium rod gives the drop study's numbers for the same run.
+add_test(NAME e2e.analyse_matches_study
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/analyse_matches_study.py $<TARGET_FILE:sphst>
+                 $<TARGET_FILE:morris_study> ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml ${E2E_DIR}/analyse)
+set_tests_properties(e2e.analyse_matches_study PROPERTIES LABELS e2e)
+sphst_expect_usage_error(analyse_missing_folder "dir: Directory does not exist" analyse %OUT%/none)
 add_test(NAME e2e.usage.help_lists_exit_codes COMMAND sphst run --help)
 set_tests_properties(e2e.usage.help_lists_exit_codes PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "Exit codes: 0 done.*3 the run blew up")
 

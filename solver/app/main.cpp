@@ -1,6 +1,6 @@
 // The sphst program: `sphst run SCENE.toml --out DIR [--set key=value ...] [--threads N]
 // [--overwrite] [--restart DIR/checkpoint_NNNNNN.ckpt]`, `sphst geometry ...` (app/geometry_command.hpp),
-// `sphst models` (app/models_command.hpp), `sphst fingerprint` (app/fingerprint_command.hpp), `sphst --version`; the exit codes: app/cli.hpp.
+// `sphst models` (app/models_command.hpp), `sphst fingerprint` (app/fingerprint_command.hpp), `sphst analyse DIR` (app/analyse_command.hpp), `sphst --version`; the exit codes: app/cli.hpp.
 #include <omp.h>
 #include <unistd.h>
 
@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "app/analyse_command.hpp"
 #include "app/cli.hpp"
 #include "app/fingerprint_command.hpp"
 #include "app/geometry_command.hpp"
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
   sphst::add_geometry_command(app);
   sphst::add_models_command(app);
   sphst::add_fingerprint_command(app);
+  sphst::add_analyse_command(app);
 
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
 

@@ -120,68 +120,6 @@ Vec<Dim> nominal_center(const SceneConfig& scene) {
   return c;
 }
 
-// Radius of the disc (ball) of this area (volume), and the length (area) of its boundary.
-Real equal_volume_radius(int dim, Real volume) {
-  return dim == 2 ? std::sqrt(volume / std::numbers::pi) : std::cbrt(3 * volume / (4 * std::numbers::pi));
-}
-Real sphere_surface(int dim, Real radius) { return dim == 2 ? 2 * std::numbers::pi * radius : 4 * std::numbers::pi * radius * radius; }
-
-// Measures the drop (phase 1) in the frame of its centroid; positions by minimum image from the
-// nominal centre, so a drop across the periodic boundary is measured whole.
-template <int Dim>
-DropSample measure(const Simulation<Dim>& sim, const Domain<Dim>& domain, const Diagnostics& d, Real t, const Vec<Dim>& center,
-                   Real radius, Real support, Real dx) {
-  const auto& p = sim.particles();
-  const auto n = static_cast<std::size_t>(p.owned);
-  Vec<Dim> centroid = Vec<Dim>::Zero();
-  Real drop_mass = 0, drop_volume = 0, speed_sum = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    speed_sum += p.velocity[a].norm();
-    if (p.phase[a] != 1) continue;
-    centroid += p.mass[a] * domain.minimum_image(p.position[a] - center);
-    drop_mass += p.mass[a];
-    drop_volume += p.mass[a] / p.density[a];
-  }
-  centroid /= drop_mass;
-  const Real dividing = equal_volume_radius(Dim, drop_volume), margin = crossing_margin_dx * dx;
-  Vec<Dim> second_moment = Vec<Dim>::Zero();  // sum m x_k^2 over the drop
-  Real x_min = 0, x_max = 0, corner = 0, quarter_x = 0, quarter_mass = 0;
-  Real p_in = 0, p_out = 0, misplaced = 0;
-  Index n_in = 0, n_out = 0;
-  int crossed = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    const Vec<Dim> r = domain.minimum_image(p.position[a] - center) - centroid;
-    const Real distance = r.norm();
-    if (distance < radius - support) p_in += p.pressure[a], ++n_in;
-    if (distance > radius + support) p_out += p.pressure[a], ++n_out;
-    const Real wrong_side = p.phase[a] == 1 ? distance - dividing : dividing - distance;  // > 0: on the other phase's side
-    if (wrong_side > 0) misplaced += p.mass[a] / p.density[a] * wrong_side;
-    crossed += wrong_side > margin;
-    if (p.phase[a] != 1) continue;
-    second_moment += p.mass[a] * r.cwiseProduct(r);
-    x_min = std::min(x_min, r[0]);
-    x_max = std::max(x_max, r[0]);
-    corner = std::max(corner, distance);
-    if (r[0] > 0 && r[1] > 0) quarter_x += p.mass[a] * r[0], quarter_mass += p.mass[a];
-  }
-  const Vec<Dim> mean_square = second_moment / drop_mass;
-  DropSample s{};
-  s.t = t;
-  s.kinetic_energy = d.kinetic_energy;
-  s.max_speed = d.max_speed;
-  s.mean_speed = speed_sum / static_cast<Real>(n);
-  s.pressure_jump = (n_in > 0 && n_out > 0) ? p_in / static_cast<Real>(n_in) - p_out / static_cast<Real>(n_out) : NAN;
-  s.deformation = mean_square[0] - mean_square.tail(Dim - 1).sum() / (Dim - 1);
-  s.x_semi_axis = 0.5 * (x_max - x_min);
-  s.quarter_com_x = quarter_mass > 0 ? quarter_x / quarter_mass : 0;
-  s.equivalent_radius = std::sqrt((Dim + 2) / Real(Dim) * mean_square.sum());  // <r^2> = d R^2 / (d + 2) in a ball
-  s.corner_radius = corner;
-  s.dividing_radius = dividing;
-  s.crossed = crossed;
-  s.transition_width = std::sqrt(2 * misplaced / sphere_surface(Dim, dividing));  // DropSample::transition_width
-  return s;
-}
-
 template <int Dim>
 DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& scene) {
   Simulation<Dim> sim(scene, make_particles<Dim>(scene));
@@ -205,11 +143,11 @@ DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& sc
   check_fixed_time_step(scene, result.initial_limits);  // as `sphst run` does: a run past a limit by mistake reports garbage
   const Vec<Dim> center = nominal_center<Dim>(scene);
   const auto start = std::chrono::steady_clock::now();
-  result.samples.push_back(measure(sim, domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
+  result.samples.push_back(analysis::measure_drop(sim.particles(), domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
   const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = scene.dt};
   const LoopEnd end = run_time_loop(sim, loop, [&](const StepReport& s) {
     if (s.step % config.record_every == 0 || s.last())
-      result.samples.push_back(measure(sim, domain, s.diagnostics, s.t, center, result.radius, result.support, result.dx));
+      result.samples.push_back(analysis::measure_drop(sim.particles(), domain, s.diagnostics, s.t, center, result.radius, result.support, result.dx));
   });
   result.steps = end.step;
   result.blown_up = end.blow_up.has_value();
@@ -258,48 +196,6 @@ double late_max_speed(const DropCaseResult& result, double t_from) {
 
 double capillary_number(const DropCaseResult& result, double t_from) {
   return result.mu * late_max_speed(result, t_from) / result.sigma;
-}
-
-namespace {
-
-// The time at which y crosses `level` between samples i - 1 and i (linear interpolation).
-double crossing_time(const std::vector<double>& t, const std::vector<double>& y, std::size_t i, double level) {
-  const double a = y[i - 1] - level, b = y[i] - level;
-  return t[i - 1] + (t[i] - t[i - 1]) * a / (a - b);
-}
-
-}  // namespace
-
-std::optional<double> period_from_crossings(const std::vector<double>& t, const std::vector<double>& y) {
-  if (y.size() < 3) return std::nullopt;
-  double mean = 0, lo = y[0], hi = y[0];
-  for (double v : y) mean += v / static_cast<double>(y.size()), lo = std::min(lo, v), hi = std::max(hi, v);
-  const double band = 0.25 * 0.5 * (hi - lo);  // hysteresis: a crossing goes from beyond -band to beyond +band
-  std::vector<double> crossings;
-  int side = 0;  // -1 below the band, +1 above, 0 not yet known
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const double v = y[i] - mean;
-    const int now = v > band ? 1 : v < -band ? -1 : 0;
-    if (now == 0) continue;
-    if (side != 0 && now != side) {
-      std::size_t j = i;  // the crossing of the mean between the last sample on the old side and this one
-      while (j > 0 && (y[j - 1] - mean) * now > 0) --j;
-      crossings.push_back(crossing_time(t, y, j, mean));
-    }
-    side = now;
-  }
-  if (crossings.size() < 2) return std::nullopt;
-  return 2 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-}
-
-std::optional<double> first_period_about(const std::vector<double>& t, const std::vector<double>& y, double level) {
-  std::vector<double> crossings;
-  for (std::size_t i = 1; i < y.size() && crossings.size() < 2; ++i) {
-    const double a = y[i - 1] - level, b = y[i] - level;
-    if ((a < 0 && b >= 0) || (a > 0 && b <= 0)) crossings.push_back(crossing_time(t, y, i, level));
-  }
-  if (crossings.size() < 2) return std::nullopt;
-  return 2 * (crossings[1] - crossings[0]);
 }
 
 std::optional<double> sample_period(const DropCaseResult& result, double DropSample::*quantity) {

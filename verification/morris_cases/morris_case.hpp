@@ -14,12 +14,19 @@
 #include <string>
 #include <vector>
 
+#include "analysis/drop_measure.hpp"
+#include "analysis/series_estimates.hpp"
 #include "kernels/kernel_type.hpp"
 #include "physics/time_step_limits.hpp"
 #include "scene/physics_config.hpp"
 #include "scene/scene_config.hpp"
 
 namespace sphst::morris_cases {
+
+using analysis::crossing_margin_dx;
+using analysis::DropSample;
+using analysis::first_period_about;
+using analysis::period_from_crossings;
 
 enum class DropCase {
   equilibrium_rod, square_droplet, oscillating_rod, static_sphere, oscillating_sphere,
@@ -54,32 +61,6 @@ struct DropCaseConfig {
   std::string label() const;
 };
 
-// A particle has crossed the interface when it lies more than this many dx on the wrong side of
-// the drop's dividing circle (DropSample::dividing_radius): the first layer of the other phase is
-// centred about dx/2 beyond the dividing circle and the second about 1.5 dx, so a crossed particle
-// sits among the other phase's second layer, beyond any re-packing of the interface layers (which
-// moves a particle by at most dx/2). The margin of the static-interface study
-// (surface_tension_cases/static_interface.hpp).
-inline constexpr double crossing_margin_dx = 1.5;
-
-struct DropSample {
-  double t;
-  double kinetic_energy, max_speed, mean_speed;
-  double pressure_jump;        // mean p (EOS, not p*) inside r < R - support minus outside r > R + support
-  double deformation;          // D = <(x - xc)^2> - <(y - yc)^2> over the drop; 3D: <x^2> - (<y^2> + <z^2>)/2 (mode 2 about x)
-  double x_semi_axis;          // half the x-extent of the drop
-  double quarter_com_x;        // x - xc of the centre of mass of the drop's quarter x > xc, y > yc
-  double equivalent_radius;    // sqrt(2 <|x - xc|^2>): R for a disc; sqrt(5/3 <|x - xc|^2>) for a ball
-  double corner_radius;        // largest |x - xc| over the drop (a square's corner, a circle's R)
-  double dividing_radius;      // R_d = sqrt(V_drop / pi) (3D: cbrt(3 V_drop / (4 pi))), V_drop = sum of m / rho over the drop
-  int crossed;                 // particles more than crossing_margin_dx dx on the wrong side of R_d
-  // rms width of the radial colour transition: the phase fraction f(r) falls from 1 to 0 across
-  // the interface, and the variance of -f'(r) about R_d is 2 int (r - R_d)(f - H(R_d - r)) dr (by
-  // parts); with the volume element S dr (S = 2 pi R_d, 3D 4 pi R_d^2) it is, over the particles on
-  // the wrong side of R_d, 2 sum V |r - R_d| / S. Zero for a sharp interface whatever the lattice; dx when about half
-  // of the particle pairs either side of the interface have swapped.
-  double transition_width;
-};
 
 struct DropCaseResult {
   DropCaseConfig config;
@@ -125,16 +106,6 @@ double late_max_speed(const DropCaseResult& result, double t_from);
 
 // Capillary number mu max|v| / sigma of the parasitic flow over the samples with t >= t_from.
 double capillary_number(const DropCaseResult& result, double t_from);
-
-// Oscillation period of a sampled signal: twice the mean spacing of its crossings of its mean,
-// each located by linear interpolation; a crossing counts only when the signal passes from
-// beyond -b to beyond +b (b a quarter of its half-range), so quantisation noise (the x
-// semi-axis moves in particle steps) makes no spurious crossings. Empty below two crossings.
-std::optional<double> period_from_crossings(const std::vector<double>& t, const std::vector<double>& y);
-
-// The first period of a sampled signal that oscillates about `level`: twice the time between its
-// first two crossings of it (linearly interpolated). Empty below two crossings.
-std::optional<double> first_period_about(const std::vector<double>& t, const std::vector<double>& y, double level);
 
 // The period of one sampled quantity of a run (e.g. &DropSample::deformation) by period_from_crossings.
 std::optional<double> sample_period(const DropCaseResult& result, double DropSample::*quantity);
