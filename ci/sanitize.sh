@@ -5,7 +5,8 @@
 # Build folder: build-sanitize, or $SPHST_SANITIZE_BUILD.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash ci/setup.sh
+# clang, libclang-rt-14-dev (libFuzzer and the sanitizer runtimes), llvm (llvm-symbolizer: readable stack traces)
+bash ci/setup.sh clang libclang-rt-14-dev llvm
 build="${SPHST_SANITIZE_BUILD:-build-sanitize}"
 cmake --preset sanitize -B "$build"
 cmake --build "$build" -j "$(nproc)" --target sphst_sanitize_subset

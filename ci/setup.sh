@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
-# Installs what sphst needs on a fresh Debian 12 machine (as root), only if missing. clang,
-# libclang-rt-14-dev (libFuzzer and the sanitizer runtimes) and llvm (llvm-symbolizer, for
-# readable sanitizer stack traces) serve ci/sanitize.sh.
+# Installs what sphst needs to build, run and test on a fresh Debian 12 machine (as root), only
+# if missing, and the extra packages given as arguments (ci/sanitize.sh adds its compilers).
 set -euo pipefail
-packages=(cmake g++ make git pkg-config libgtest-dev libbenchmark-dev libomp-dev clang libclang-rt-14-dev llvm
+packages=(cmake g++ make git pkg-config libgtest-dev libbenchmark-dev libomp-dev
           libeigen3-dev libvtk9-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-          python3-numpy python3-matplotlib python3-scipy python3-mpmath python3-markdown)
+          python3-numpy python3-matplotlib python3-scipy python3-mpmath python3-markdown "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

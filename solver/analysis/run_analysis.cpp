@@ -1,5 +1,6 @@
 #include "analysis/run_analysis.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -104,7 +105,11 @@ RunAnalysis analyse_run(const std::filesystem::path& dir) {
   if (a.has_drop) {
     a.pressure_jump = batch_mean(jumps);
     a.laplace = (a.dim - 1) * a.sigma / a.radius;
-    a.deformation_period = period_from_crossings(t, deformation);
+    const auto [lo, hi] = std::minmax_element(deformation.begin(), deformation.end());
+    a.deformation_half_range = 0.5 * (*hi - *lo);
+    // D summed over up to ~1e6 particles carries a round-off of ~N eps R^2 <= 2e-10 R^2: below 1e-9 R^2 it is
+    // round-off (a symmetric drop), and its crossings would time noise.
+    if (a.deformation_half_range > 1e-9 * a.radius * a.radius) a.deformation_period = period_from_crossings(t, deformation);
   }
   a.capillary_number = a.sigma > 0 ? a.mu * a.max_speed_late / a.sigma : 0;
   a.energy = read_energy(dir / "diagnostics.csv");
@@ -126,6 +131,7 @@ void write_run_analysis(const std::filesystem::path& dir, const RunAnalysis& a) 
                           {"laplace", a.laplace},
                           {"relative_error", a.pressure_jump.mean / a.laplace - 1}};
     j["deformation_period"] = a.deformation_period ? nlohmann::json(*a.deformation_period) : nlohmann::json();
+    j["deformation_half_range"] = a.deformation_half_range;
   }
   if (a.energy)
     j["energy"] = {{"initial_total", a.energy->initial_total}, {"final_total", a.energy->final_total},

@@ -32,6 +32,7 @@ struct RunAnalysis {
   double laplace = 0;         // (dim - 1) sigma / radius
   double max_speed_late = 0, capillary_number = 0;
   std::optional<double> deformation_period;
+  double deformation_half_range = 0;  // half of max D - min D over the run: a period of a static drop's noise is noise
   std::optional<EnergyBudget> energy;
 };
 

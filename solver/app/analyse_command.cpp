@@ -24,8 +24,10 @@ void print(const std::string& dir, const analysis::RunAnalysis& a) {
     std::printf("\n  Laplace %s = %.5g: relative error %+.3f %%", a.dim == 2 ? "sigma/R" : "2 sigma/R", a.laplace,
                 100 * (p.mean / a.laplace - 1));
     if (p.standard_error) std::printf(" +- %.2f %%", 100 * *p.standard_error / a.laplace);
-    std::printf("\n  deformation period (crossings of D about its mean): %s\n",
-                a.deformation_period ? std::to_string(*a.deformation_period).c_str() : "none (fewer than two crossings)");
+    std::printf("\n  deformation D = %s: half-range %.3g R^2, period (crossings of its mean) %s\n",
+                a.dim == 3 ? "<x^2> - (<y^2> + <z^2>)/2" : "<x^2> - <y^2>", a.deformation_half_range / (a.radius * a.radius),
+                a.deformation_period ? std::to_string(*a.deformation_period).c_str()
+                                     : "none (fewer than two crossings, or D at round-off: below 1e-9 R^2)");
   } else {
     std::printf("  no drop to measure (no disc, sphere or box region of phase 1 in a two-phase scene)\n");
   }

@@ -32,7 +32,9 @@ with open(out / "study" / "equilibrium_rod_summary.csv") as f:
 pairs = {"pressure jump": (analysis["pressure_jump"]["mean"], float(row["pressure_jump"])),
          "late largest speed": (analysis["max_speed_late"], float(row["max_speed_late"])),
          "capillary number": (analysis["capillary_number"], float(row["capillary_number"])),
-         "deformation period": (analysis["deformation_period"], float(row["period_deformation"]))}
+         }
+if analysis["deformation_period"] is not None:  # none when D is at round-off (the study times its noise)
+    pairs["deformation period"] = (analysis["deformation_period"], float(row["period_deformation"]))
 failed = [f"{name}: analyse {a!r}, study {b!r}" for name, (a, b) in pairs.items() if not math.isclose(a, b, rel_tol=5e-6, abs_tol=5e-7)]
 error = analysis["pressure_jump"]["standard_error"]
 if not (error and error > 0):
