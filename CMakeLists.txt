@@ -27,12 +27,12 @@ include(cmake/sanitizers.cmake)
 # Provenance baked into the binary and written to every summary.json (cmake/build_info.cmake).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(SPHST_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -fno-math-errno")
-set(SPHST_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/sphst/build_info.hpp)
+set(SPHST_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/sphst/build_info.hpp)
 set(SPHST_GIT_COMMIT "@SPHST_GIT_COMMIT@")  # left for the build-time step to fill
-configure_file(solver/core/build_info.hpp.in ${CMAKE_BINARY_DIR}/build_info.hpp.in @ONLY)
+configure_file(solver/core/build_info.hpp.in ${PROJECT_BINARY_DIR}/build_info.hpp.in @ONLY)
 add_custom_target(sphst_build_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DINPUT=${CMAKE_BINARY_DIR}/build_info.hpp.in
-          -DOUTPUT=${SPHST_BUILD_INFO} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DINPUT=${PROJECT_BINARY_DIR}/build_info.hpp.in
+          -DOUTPUT=${SPHST_BUILD_INFO} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${SPHST_BUILD_INFO}
   COMMENT "Recording the git commit of this build")
 

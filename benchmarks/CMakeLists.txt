@@ -26,7 +26,7 @@ foreach(source ${SPHST_BENCH_SOURCES})
     if(suffix STREQUAL "" OR name IN_LIST SPHST_BENCH_IN_FLOAT)
       add_executable(${name}${suffix} ${source} main.cpp)
       target_link_libraries(${name}${suffix} PRIVATE sphst_core${suffix} benchmark::benchmark)
-      target_compile_definitions(${name}${suffix} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      target_compile_definitions(${name}${suffix} PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
       add_test(NAME benchmarks.${name}${suffix} COMMAND ${name}${suffix} --benchmark_filter=${SPHST_BENCH_SMOKE_${name}}
                                                         --benchmark_min_time=0.01)
       set_tests_properties(benchmarks.${name}${suffix} PROPERTIES LABELS unit)

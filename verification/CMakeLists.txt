@@ -16,7 +16,7 @@ foreach(source ${SPHST_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE sphst_core GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One OpenMP thread per test process: ctest runs tests in parallel, and oversubscribed
   # OpenMP barriers make a loaded machine crawl (tests that need threads set them themselves).
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
@@ -49,7 +49,7 @@ function(sphst_case_library target folder)
   add_library(${target} STATIC ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${target} PUBLIC sphst_core${arg_SUFFIX} sphst_study_record${arg_SUFFIX})
   target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${target} PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${target} PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 # A case's study program: the executable `name` built from `source` on the case library, and its
@@ -57,7 +57,7 @@ endfunction()
 function(sphst_study_program name library source test)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library})
-  add_test(NAME study.${test} COMMAND ${name} ${CMAKE_BINARY_DIR}/studies/${test})
+  add_test(NAME study.${test} COMMAND ${name} ${PROJECT_BINARY_DIR}/studies/${test})
   set_tests_properties(study.${test} PROPERTIES LABELS study)
 endfunction()
 
@@ -77,6 +77,6 @@ add_subdirectory(fuzz)
 # The analytic reference solutions (reference/*.py) against their own checks.
 foreach(module analytic viscous_rod)
   add_test(NAME reference.${module} COMMAND ${Python3_EXECUTABLE} -m unittest reference/test_${module}.py
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(reference.${module} PROPERTIES LABELS unit)
 endforeach()

@@ -5,5 +5,5 @@ sphst_case_library(sphst_capillary_wave capillary_wave capillary_wave/capillary_
 sphst_study_program(capillary_wave_study sphst_capillary_wave capillary_wave/study_main.cpp capillary_wave)
 target_link_libraries(test_capillary_wave PRIVATE sphst_capillary_wave)
 add_test(NAME reference.capillary_wave_table COMMAND ${Python3_EXECUTABLE} reference/capillary_wave_table.py --check
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reference.capillary_wave_table PROPERTIES LABELS unit)

@@ -1,6 +1,6 @@
 # End-to-end runs of the sphst program (label "e2e").
 set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-set(FLAT_SCENE ${CMAKE_SOURCE_DIR}/scenes/static_flat_interface.toml)
+set(FLAT_SCENE ${PROJECT_SOURCE_DIR}/scenes/static_flat_interface.toml)
 
 add_executable(check_run_output end_to_end/check_run_output.cpp)
 target_link_libraries(check_run_output PRIVATE sphst_core)
@@ -32,7 +32,7 @@ endif()
 # The remedy scene of the static-interface study runs (CSF: momentum not conserved by
 # construction, so only the run itself; its KE is gated by test_static_interface_gate).
 add_test(NAME e2e.static_interface_csf_mu001.run
-         COMMAND sphst run ${CMAKE_SOURCE_DIR}/scenes/static_flat_interface_csf_mu001.toml --out
+         COMMAND sphst run ${PROJECT_SOURCE_DIR}/scenes/static_flat_interface_csf_mu001.toml --out
                  ${E2E_DIR}/static_interface_csf_mu001 --overwrite --threads 2 --set time.t_end=0.01)
 set_tests_properties(e2e.static_interface_csf_mu001.run PROPERTIES LABELS e2e)
 sphst_run_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml "")
@@ -115,6 +115,14 @@ set_tests_properties(e2e.usage.models PROPERTIES LABELS e2e PASS_REGULAR_EXPRESS
 # coverage and thread independence: test_fingerprint.cpp).
 add_test(NAME e2e.fingerprint COMMAND sphst fingerprint --threads 2)
 set_tests_properties(e2e.fingerprint PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "sphere_stress_quintic [^\n]*\n[0-9a-f]+\n$")
+# The installed package: find_package(sphst) from a prefix the build installs into, a consumer
+# project built against sphst::core (verification/package_consumer).
+add_test(NAME package.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${PROJECT_BINARY_DIR}/package_test/prefix
+                 -DWORK=${PROJECT_BINARY_DIR}/package_test/consumer -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/check_consumer.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS e2e TIMEOUT 600)
+
 # `sphst analyse` on a run of the equilibrium rod gives the drop study's numbers for the same run.
 add_test(NAME e2e.analyse_matches_study
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/analyse_matches_study.py $<TARGET_FILE:sphst>
@@ -133,7 +141,7 @@ function(sphst_thread_identity name scene)
   set_tests_properties(e2e.threads_identical.${name} PROPERTIES LABELS e2e)
 endfunction()
 foreach(model csf stress singularity_free)
-  sphst_thread_identity(rod_${model} ${CMAKE_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml
+  sphst_thread_identity(rod_${model} ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml
                         --set time.t_end=0.02 --set output.every=20
                         --set "physics.surface_tension={model=\"${model}\", sigma=1.0}")
 endforeach()

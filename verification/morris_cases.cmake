@@ -11,7 +11,7 @@ foreach(precision IN LISTS SPHST_PRECISIONS)
 endforeach()
 foreach(drop_case equilibrium_rod square_droplet oscillating_rod static_sphere oscillating_sphere
                   density_ratio_static_drop density_ratio_oscillating_drop)
-  add_test(NAME study.morris.${drop_case} COMMAND morris_study ${drop_case} ${CMAKE_BINARY_DIR}/studies/morris)
+  add_test(NAME study.morris.${drop_case} COMMAND morris_study ${drop_case} ${PROJECT_BINARY_DIR}/studies/morris)
   set_tests_properties(study.morris.${drop_case} PROPERTIES LABELS study)
 endforeach()
 target_link_libraries(test_morris_cases PRIVATE sphst_morris_cases)

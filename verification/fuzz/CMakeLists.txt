@@ -4,9 +4,9 @@
 # Without it: the same targets linked with replay_main.cpp replay the corpus (fuzz_replay.*, unit).
 if(SPHST_FUZZ)
   # Coverage feedback for the code the targets reach (and the toml++ parser compiled into it).
-  file(GLOB fuzzed_sources ${CMAKE_SOURCE_DIR}/solver/scene/*.cpp)
-  set_source_files_properties(${fuzzed_sources} ${CMAKE_SOURCE_DIR}/solver/setup/particle_csv.cpp
-                              DIRECTORY ${CMAKE_SOURCE_DIR}/solver PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  file(GLOB fuzzed_sources ${PROJECT_SOURCE_DIR}/solver/scene/*.cpp)
+  set_source_files_properties(${fuzzed_sources} ${PROJECT_SOURCE_DIR}/solver/setup/particle_csv.cpp
+                              DIRECTORY ${PROJECT_SOURCE_DIR}/solver PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
 # sphst_fuzz_target(NAME CORPUS): fuzz_NAME.cpp over corpus/CORPUS.

@@ -7,15 +7,15 @@ target_include_directories(sphst_stability PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(stability_study study_main.cpp)
 target_link_libraries(stability_study PRIVATE sphst_stability)
-add_test(NAME study.stability COMMAND stability_study ${CMAKE_BINARY_DIR}/studies/stability --jobs 2)
+add_test(NAME study.stability COMMAND stability_study ${PROJECT_BINARY_DIR}/studies/stability --jobs 2)
 set_tests_properties(study.stability PROPERTIES LABELS study)
 
 add_executable(test_stability_corners test_stability_corners.cpp)
 target_link_libraries(test_stability_corners PRIVATE sphst_stability GTest::gtest_main)
-target_compile_definitions(test_stability_corners PRIVATE SPHST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(test_stability_corners PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_stability_corners PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 
 # The report section's summary (reports/stability_map.py) on a small synthetic map.
 add_test(NAME reports.stability_map COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_stability_map.py
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.stability_map PROPERTIES LABELS unit)

@@ -18,7 +18,7 @@ foreach(test test_interface_cases test_interface_exact test_interface_stages tes
   endif()
 endforeach()
 
-set(GEOMETRY_STUDY_DIR ${CMAKE_BINARY_DIR}/studies/geometry_convergence)
+set(GEOMETRY_STUDY_DIR ${PROJECT_BINARY_DIR}/studies/geometry_convergence)
 add_test(NAME study.geometry_convergence.fast
          COMMAND geometry_convergence --subset fast --threads 2 --out ${GEOMETRY_STUDY_DIR}_fast)
 set_tests_properties(study.geometry_convergence.fast PROPERTIES LABELS unit)

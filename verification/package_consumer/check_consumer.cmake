@@ -1,0 +1,25 @@
+# ctest package.consumer: installs the build into PREFIX, configures and builds the consumer
+# project (verification/package_consumer) against it with find_package(sphst), runs it, and
+# checks that it prints the installed program's physics fingerprint.
+file(REMOVE_RECURSE ${PREFIX} ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX} RESULT_VARIABLE code OUTPUT_QUIET)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK} -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "configuring the consumer failed: ${out}${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "building the consumer failed: ${out}${err}")
+endif()
+execute_process(COMMAND ${WORK}/consumer OUTPUT_VARIABLE consumer RESULT_VARIABLE code)
+execute_process(COMMAND ${PREFIX}/bin/sphst fingerprint OUTPUT_VARIABLE program)
+string(REGEX MATCH "[0-9a-f]+\n$" expected "${program}")
+string(FIND "${consumer}" "${expected}" at)
+if(NOT code EQUAL 0 OR at EQUAL -1 OR expected STREQUAL "")
+  message(FATAL_ERROR "the consumer printed '${consumer}', the installed sphst fingerprint ends '${program}'")
+endif()
+message(STATUS "the consumer built against ${PREFIX} and printed ${consumer}")
