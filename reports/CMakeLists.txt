@@ -40,5 +40,9 @@ set_tests_properties(report.stale_results PROPERTIES LABELS report PASS_REGULAR_
 # make_report --regenerate end to end: a time budget spreads it, a stopped one resumes, a stale result is replaced.
 add_test(NAME report.regenerate COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_regenerate.py ${PROJECT_BINARY_DIR})
 set_tests_properties(report.regenerate PROPERTIES LABELS report PROCESSORS 2)
+# The README's headline table is what the stored results give (reports/headline_table.py).
+add_test(NAME report.readme_headline_table
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/headline_table.py --check ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(report.readme_headline_table PROPERTIES LABELS report)
 add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)

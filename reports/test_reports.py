@@ -235,6 +235,18 @@ class ObservedOrder(unittest.TestCase):
         self.assertIsNone(observed_order(0.0, 0.01, 25, 50).value)
 
 
+class BatchMean(unittest.TestCase):
+    def test_the_rule_of_sphst_analyse(self):  # the numbers of verification/test_analysis.cpp's BatchMean tests
+        from estimators import batch_mean
+        mean, error = batch_mean(range(1, 11), 5)
+        self.assertEqual(mean, 5.5)
+        self.assertAlmostEqual(error, 2 ** 0.5, places=15)
+        mean, error = batch_mean([100] + list(range(1, 11)), 5)
+        self.assertAlmostEqual(mean, 155 / 11, places=13)
+        self.assertAlmostEqual(error, 2 ** 0.5, places=15)
+        self.assertIsNone(batch_mean(range(9), 5)[1])
+
+
 class ReportLayout(unittest.TestCase):
     def test_contents_link_unique_anchors_placed_before_their_headings(self):
         from report_layout import with_contents
