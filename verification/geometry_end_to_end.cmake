@@ -14,7 +14,7 @@ target_link_libraries(check_geometry_output PRIVATE sphst_core)
 # against the same library cannot: a sign (-200 %), the 2D value in 3D or the 3D value in 2D
 # (-50 %, +100 %), a lost or doubled d in Adami's form (-50 %, +100 %). 25 % separates these from
 # the correct value. (The disc scene's Adami form with h_curvature > h_normal is biased by +8 %:
-# the study shows why, see README "Interface geometry".)
+# the study shows why, see docs/studies.md, "Interface geometry".)
 function(sphst_geometry_e2e name scene tolerance)
   add_test(NAME e2e.geometry_${name}.run
            COMMAND sphst geometry ${scene} --out ${GEOMETRY_E2E_DIR}/geometry_${name} --overwrite --threads 2)

@@ -1,7 +1,7 @@
 // Convergence gates of the interface geometry (issue 4) on the circle and the sphere, R = 0.25
 // in the periodic unit box, for the quantities that analysis says converge, at their expected
 // orders. The full picture, including what does not converge, is the study
-// (verification/studies/geometry_convergence.cpp, README "Interface geometry").
+// (verification/studies/geometry_convergence.cpp, docs/studies.md, "Interface geometry").
 //
 // What converges, and at which order:
 // - At fixed h (dx -> 0, h/dx growing) the SPH sums tend to their continuum integrals, and for a
