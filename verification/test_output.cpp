@@ -2,6 +2,11 @@
 // not fit, a full disk (/dev/full) and missing folders reported with the path, and the rewind of
 // an output folder to a checkpoint.
 #include <gtest/gtest.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cstring>
 #include <fstream>
@@ -10,6 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/diagnostics_csv.hpp"
+#include "io/vtk_input.hpp"
 #include "io/vtk_output.hpp"
 #include "run/output_folder.hpp"
 
@@ -171,20 +177,62 @@ TEST(OutputFiles, StepOfOutputFileName) {
 TEST(OutputFiles, RewindRemovesOnlyWhatCameAfterTheCheckpoint) {
   const auto dir = fresh_folder("rewind");
   for (const char* name : {"particles_000000.vtp", "particles_000100.vtp", "particles_000101.vtp", "checkpoint_000100.ckpt",
-                           "checkpoint_000200.ckpt", ".particles_000300.vtp.tmp", "scene.toml", "diagnostics.csv"})
+                           "checkpoint_000200.ckpt", ".particles_000300.vtp.tmp", "scene.toml", "diagnostics.csv",
+                           "walls_000100.vtp", "walls_000101.vtp"})
     write_file_atomically(dir / name, "x");
   RunCursor cursor;
   cursor.step = 100;
-  EXPECT_EQ(rewind_output_folder(dir, cursor), 3);
+  EXPECT_EQ(rewind_output_folder(dir, cursor), 4);
   for (const char* kept : {"particles_000000.vtp", "particles_000100.vtp", "checkpoint_000100.ckpt", "scene.toml",
-                           "diagnostics.csv"})
+                           "diagnostics.csv", "walls_000100.vtp"})
     EXPECT_TRUE(std::filesystem::exists(dir / kept)) << kept;
 
   // The series continues from the checkpoint's entries and is rewritten at once.
-  const PvdSeries pvd(dir, {{0, "particles_000000.vtp"}, {0.5, "particles_000100.vtp"}});
+  const PvdSeries pvd(dir, true, {{0, "particles_000000.vtp"}, {0.5, "particles_000100.vtp"}});
   const std::string xml = read(dir / "particles.pvd");
   EXPECT_NE(xml.find("particles_000100.vtp"), std::string::npos);
   EXPECT_EQ(xml.find("particles_000101.vtp"), std::string::npos);
+  EXPECT_NE(read(dir / "walls.pvd").find("\"walls_000100.vtp\""), std::string::npos);  // the walls' series, same steps
+}
+
+// A particle file holds the owned particles with their fields and the [output] fields; the walls
+// go to their own file. Read back exactly (raw binary doubles).
+TEST(OutputFiles, ParticleFileWithExtraArraysAndTheWallsApart) {
+  const auto dir = fresh_folder("vtp");
+  State s = example_state(6);
+  s.particles.owned = 4;
+  s.particles.walls = 2;
+  for (std::size_t a = 0; a < 6; ++a) s.particles.position[a] = Vec<2>(0.1 * static_cast<Real>(a) + 0.05, 0.5);
+  Domain<2> domain;
+  domain.min = Vec<2>(0, 0);
+  domain.max = Vec<2>(1, 1);
+  ExtraPointArrays<2> extra;
+  extra.scalars.emplace_back("curvature", std::span<const Real>(s.rates.interface.kappa.data(), 4));
+  extra.vectors.emplace_back("acceleration", std::span<const Vec<2>>(s.rates.acceleration.data(), 4));
+  const std::filesystem::path name = write_particles_vtp(dir, 7, Real(0.25), s.particles, domain, extra);
+  EXPECT_EQ(name, "particles_000007.vtp");
+  const Particles<2> back = read_particles_vtp<2>(dir / name);
+  ASSERT_EQ(back.owned, 4);
+  for (std::size_t a = 0; a < 4; ++a) {
+    EXPECT_EQ(back.mass[a], s.particles.mass[a]);
+    EXPECT_EQ(back.velocity[a], s.particles.velocity[a]);
+    EXPECT_EQ(back.id[a], s.particles.id[a]);
+  }
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir / name).c_str());
+  reader->Update();
+  vtkDataArray* kappa = reader->GetOutput()->GetPointData()->GetArray("curvature");
+  vtkDataArray* acceleration = reader->GetOutput()->GetPointData()->GetArray("acceleration");
+  ASSERT_TRUE(kappa && acceleration);
+  ASSERT_EQ(kappa->GetNumberOfTuples(), 4);
+  for (vtkIdType a = 0; a < 4; ++a) {
+    EXPECT_EQ(kappa->GetTuple1(a), s.rates.interface.kappa[static_cast<std::size_t>(a)]);
+    EXPECT_EQ(acceleration->GetComponent(a, 1), s.rates.acceleration[static_cast<std::size_t>(a)][1]);
+  }
+  const Particles<2> walls = read_particles_vtp<2>(dir / "walls_000007.vtp");
+  ASSERT_EQ(walls.owned, 2);
+  EXPECT_EQ(walls.id[0], s.particles.id[4]);
+  EXPECT_EQ(walls.mass[1], s.particles.mass[5]);
 }
 
 TEST(OutputFiles, AFullDiskIsReportedWithThePath) {

@@ -240,6 +240,24 @@ TEST_F(SceneTest, TyposAreNamedBeforeTheErrorsTheyCause) {
   expect_error(replaced(viscous, "mu = 0.1", "muu = 0.1"), "phase.1.muu", "unknown key (did you mean 'phase.1.mu'?)");
 }
 
+// [output] fields: known names, each once, and only what the scene computes.
+TEST_F(SceneTest, OutputFields) {
+  const std::string csf = replaced(flat_interface, "[time]", "[physics]\nsurface_tension = { model = \"csf\", sigma = 1.0 }\n\n[time]");
+  const auto with_fields = [](const std::string& scene, const std::string& list) {
+    return replaced(scene, "every = 200", "every = 200\nfields = " + list);
+  };
+  EXPECT_EQ(read(with_fields(csf, "[\"curvature\", \"volume\"]")).output_fields,
+            (std::vector<OutputField>{OutputField::curvature, OutputField::volume}));
+  EXPECT_TRUE(read(csf).output_fields.empty());  // the default output is unchanged
+  expect_error(with_fields(csf, "[\"curvatur\"]"), "output.fields.0",
+               "unknown field 'curvatur' (valid: color_smoothed, normal, curvature, reliable, volume, p_star, acceleration)");
+  expect_error(with_fields(flat_interface, "[\"volume\", \"normal\"]"), "output.fields.1",
+               "'normal' is computed only with a surface-tension model and two phases");
+  expect_error(with_fields(csf, "[\"p_star\"]"), "output.fields.0",
+               "'p_star' needs a surface-tension model that replaces the pressure (singularity_free)");
+  expect_error(with_fields(csf, "[\"volume\", \"volume\"]"), "output.fields.1", "'volume' is listed twice");
+}
+
 // The list of keys is the reference's: each is documented in docs/scene_reference.md.
 TEST(SceneKeys, EveryKeyIsDocumented) {
   std::ifstream in(std::string(SPHST_SOURCE_DIR) + "/docs/scene_reference.md");

@@ -19,8 +19,14 @@
 namespace sphst {
 namespace {
 
+// The values [begin, end) of a per-particle array (the owned particles come first, the walls after them).
+template <class T>
+std::span<const T> slice(const std::vector<T>& values, Index begin, Index end) {
+  return {values.data() + begin, static_cast<std::size_t>(end - begin)};
+}
+
 template <class Array, class T>
-void add_scalar(vtkPolyData* poly, const char* name, const std::vector<T>& values) {
+void add_scalar(vtkPolyData* poly, const char* name, std::span<const T> values) {
   vtkNew<Array> array;
   array->SetName(name);
   array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
@@ -29,7 +35,7 @@ void add_scalar(vtkPolyData* poly, const char* name, const std::vector<T>& value
 }
 
 template <int Dim>
-void add_vector(vtkPolyData* poly, const char* name, const std::vector<Vec<Dim>>& values) {
+void add_vector(vtkPolyData* poly, const char* name, std::span<const Vec<Dim>> values) {
   vtkNew<vtkDoubleArray> array;
   array->SetName(name);
   array->SetNumberOfComponents(3);
@@ -39,37 +45,36 @@ void add_vector(vtkPolyData* poly, const char* name, const std::vector<Vec<Dim>>
   poly->GetPointData()->AddArray(array);
 }
 
-}  // namespace
 
+// Writes the particles [begin, end) of p with their fields (and the extra arrays, over the same
+// range) to path, through a temporary sibling.
 template <int Dim>
-std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Index step, Real time,
-                                          const Particles<Dim>& p, const Domain<Dim>& domain) {
-  char name[64];
-  std::snprintf(name, sizeof name, "particles_%06lld.vtp", static_cast<long long>(step));
-  const std::filesystem::path path = dir / name;
-
+void write_points_vtp(const std::filesystem::path& path, Real time, const Particles<Dim>& p, const Domain<Dim>& domain,
+                      Index begin, Index end, const ExtraPointArrays<Dim>& extra) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(p.owned);
+  points->SetNumberOfPoints(end - begin);
   vtkNew<vtkCellArray> vertices;
-  for (Index i = 0; i < p.owned; ++i) {
+  for (Index i = begin; i < end; ++i) {
     const Vec<Dim> x = domain.wrap(p.position[static_cast<std::size_t>(i)]);
     Eigen::Vector3d x3 = Eigen::Vector3d::Zero();
     x3.head<Dim>() = x.template cast<double>();
-    points->SetPoint(i, x3.data());
+    points->SetPoint(i - begin, x3.data());
     vertices->InsertNextCell(1);
-    vertices->InsertCellPoint(i);
+    vertices->InsertCellPoint(i - begin);
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
   poly->SetVerts(vertices);
-  add_scalar<vtkTypeInt64Array>(poly, "id", p.id);
-  add_scalar<vtkIntArray>(poly, "phase", p.phase);
-  add_scalar<vtkDoubleArray>(poly, "mass", p.mass);
-  add_scalar<vtkDoubleArray>(poly, "density", p.density);
-  add_scalar<vtkDoubleArray>(poly, "pressure", p.pressure);
-  add_scalar<vtkDoubleArray>(poly, "color", p.color);
-  add_vector<Dim>(poly, "velocity", p.velocity);
+  add_scalar<vtkTypeInt64Array>(poly, "id", slice(p.id, begin, end));
+  add_scalar<vtkIntArray>(poly, "phase", slice(p.phase, begin, end));
+  add_scalar<vtkDoubleArray>(poly, "mass", slice(p.mass, begin, end));
+  add_scalar<vtkDoubleArray>(poly, "density", slice(p.density, begin, end));
+  add_scalar<vtkDoubleArray>(poly, "pressure", slice(p.pressure, begin, end));
+  add_scalar<vtkDoubleArray>(poly, "color", slice(p.color, begin, end));
+  add_vector<Dim>(poly, "velocity", slice(p.velocity, begin, end));
+  for (const auto& [name, values] : extra.scalars) add_scalar<vtkDoubleArray>(poly, name.c_str(), values);
+  for (const auto& [name, values] : extra.vectors) add_vector<Dim>(poly, name.c_str(), values);
   vtkNew<vtkDoubleArray> time_value;  // ParaView shows it as the dataset's time
   time_value->SetName("TimeValue");
   time_value->InsertNextValue(time);
@@ -83,11 +88,33 @@ std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Inde
   writer->EncodeAppendedDataOff();  // raw binary: exact doubles, compact
   if (writer->Write() != 1) throw std::runtime_error("VTK could not write " + path.string());
   commit_temporary(temporary, path);
+}
+
+std::string step_file_name(const char* prefix, Index step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%06lld.vtp", prefix, static_cast<long long>(step));
   return name;
 }
 
-PvdSeries::PvdSeries(std::filesystem::path dir, std::vector<Entry> entries)
-    : dir_(std::move(dir)), entries_(std::move(entries)) {
+}  // namespace
+
+template <int Dim>
+std::filesystem::path write_particles_vtp(const std::filesystem::path& dir, Index step, Real time,
+                                          const Particles<Dim>& p, const Domain<Dim>& domain,
+                                          const ExtraPointArrays<Dim>& extra) {
+  const std::string name = step_file_name("particles", step);
+  write_points_vtp(dir / name, time, p, domain, 0, p.owned, extra);
+  if (p.walls > 0) write_points_vtp(dir / wall_file_name(name), time, p, domain, p.owned, p.owned + p.walls, {});
+  return name;
+}
+
+std::filesystem::path wall_file_name(const std::filesystem::path& particle_file) {
+  std::string name = particle_file.filename().string();
+  return name.replace(0, std::string("particles").size(), "walls");
+}
+
+PvdSeries::PvdSeries(std::filesystem::path dir, bool walls, std::vector<Entry> entries)
+    : dir_(std::move(dir)), walls_(walls), entries_(std::move(entries)) {
   write();
 }
 
@@ -97,19 +124,23 @@ void PvdSeries::add(Real time, const std::filesystem::path& file_name) {
 }
 
 void PvdSeries::write() const {
-  std::ostringstream xml;
-  xml.precision(17);
-  xml << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
-  for (const Entry& e : entries_)
-    xml << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\"" << e.file.string() << "\"/>\n";
-  xml << "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(dir_ / "particles.pvd", xml.str());
+  for (const bool walls : {false, true}) {
+    if (walls && !walls_) break;
+    std::ostringstream xml;
+    xml.precision(17);
+    xml << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    for (const Entry& e : entries_)
+      xml << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\""
+          << (walls ? wall_file_name(e.file) : e.file).string() << "\"/>\n";
+    xml << "  </Collection>\n</VTKFile>\n";
+    write_file_atomically(dir_ / (walls ? "walls.pvd" : "particles.pvd"), xml.str());
+  }
 }
 
 template std::filesystem::path write_particles_vtp<2>(const std::filesystem::path&, Index, Real, const Particles<2>&,
-                                                     const Domain<2>&);
+                                                     const Domain<2>&, const ExtraPointArrays<2>&);
 template std::filesystem::path write_particles_vtp<3>(const std::filesystem::path&, Index, Real, const Particles<3>&,
-                                                     const Domain<3>&);
+                                                     const Domain<3>&, const ExtraPointArrays<3>&);
 
 }  // namespace sphst

@@ -23,7 +23,7 @@ int rewind_output_folder(const std::filesystem::path& dir, const RunCursor& curs
   int removed = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::filesystem::path name = entry.path().filename();
-    const Index particle_step = step_of_output_file(name, "particles_", ".vtp");
+    const Index particle_step = std::max(step_of_output_file(name, "particles_", ".vtp"), step_of_output_file(name, "walls_", ".vtp"));
     const Index checkpoint_step = step_of_output_file(name, "checkpoint_", ".ckpt");
     const bool temporary = name.string().starts_with(".") && name.string().ends_with(".tmp");
     if (temporary || particle_step > cursor.step || checkpoint_step > cursor.step) {

@@ -58,6 +58,37 @@ CheckpointFile open_restart(const std::filesystem::path& file, const SceneConfig
   return checkpoint;
 }
 
+// The point arrays of the scene's [output] fields at the simulation's current state (views of its
+// arrays; `scratch` holds those that are computed: volume, reliable).
+template <int Dim>
+ExtraPointArrays<Dim> output_arrays(const SceneConfig& scene, const Simulation<Dim>& sim,
+                                    std::array<std::vector<Real>, 2>& scratch) {
+  ExtraPointArrays<Dim> extra;
+  const Particles<Dim>& p = sim.particles();
+  const Rates<Dim>& r = sim.rates();
+  const auto n = static_cast<std::size_t>(p.owned);
+  const auto owned = [n](const auto& values) { return std::span(values.data(), n); };
+  for (const OutputField field : scene.output_fields) {
+    switch (field) {
+      case OutputField::color_smoothed: extra.scalars.emplace_back("color_smoothed", owned(r.interface.color_smoothed)); break;
+      case OutputField::normal: extra.vectors.emplace_back("normal", owned(r.interface.normal)); break;
+      case OutputField::curvature: extra.scalars.emplace_back("curvature", owned(r.interface.kappa)); break;
+      case OutputField::reliable:
+        scratch[0].assign(r.interface.reliable.begin(), r.interface.reliable.begin() + static_cast<std::ptrdiff_t>(n));
+        extra.scalars.emplace_back("reliable", scratch[0]);
+        break;
+      case OutputField::volume:
+        scratch[1].resize(n);
+        for (std::size_t a = 0; a < n; ++a) scratch[1][a] = p.mass[a] / p.density[a];
+        extra.scalars.emplace_back("volume", scratch[1]);
+        break;
+      case OutputField::p_star: extra.scalars.emplace_back("p_star", owned(r.force_pressure)); break;
+      case OutputField::acceleration: extra.vectors.emplace_back("acceleration", owned(r.acceleration)); break;
+    }
+  }
+  return extra;
+}
+
 template <int Dim>
 Simulation<Dim> make_simulation(const SceneConfig& scene, const std::optional<CheckpointFile>& checkpoint) {
   if (!checkpoint) return Simulation<Dim>(scene, make_particles<Dim>(scene));
@@ -119,11 +150,16 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
     sim.timers().add(cursor.stage_seconds);
     DiagnosticsCsv diagnostics_csv = checkpoint ? DiagnosticsCsv(options.out_dir / "diagnostics.csv", cursor.diagnostics_bytes)
                                                 : DiagnosticsCsv(options.out_dir / "diagnostics.csv");
-    PvdSeries pvd = checkpoint ? PvdSeries(options.out_dir, cursor.particle_files) : PvdSeries(options.out_dir);
+    const bool walls = sim.particles().walls > 0;
+    PvdSeries pvd = checkpoint ? PvdSeries(options.out_dir, walls, cursor.particle_files) : PvdSeries(options.out_dir, walls);
     ProgressReporter progress(step, t, scene.t_end, summary.particles, options.terminal, options.progress_interval);
 
+    std::array<std::vector<Real>, 2> output_scratch;
     auto write_particles = [&] {
-      sim.timers().time("output", [&] { pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles(), sim.domain())); });
+      sim.timers().time("output", [&] {
+        pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles(), sim.domain(),
+                                       output_arrays(scene, sim, output_scratch)));
+      });
     };
     auto write_checkpoint_now = [&] {
       diagnostics_csv.flush();

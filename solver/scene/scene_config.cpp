@@ -4,6 +4,7 @@
 
 #include "scene/value_checks.hpp"
 #include "setup/interface_wave_displacement.hpp"
+#include "surface_tension/surface_tension.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -186,6 +187,26 @@ void read_output(SceneDocument& doc, SceneConfig& config) {
   config.output_every = integer_in(doc, "output.every", 1, max);
   config.diagnostics_every = integer_in(doc, "output.diagnostics_every", 1, max, 1);
   config.checkpoint_every = integer_in(doc, "output.checkpoint_every", 0, max, 0);
+  const auto names = doc.get_or<std::vector<std::string>>("output.fields", {});
+  const SurfaceTensionModel model = config.physics.surface_tension.model;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string key = "output.fields." + std::to_string(i);
+    const auto named = std::find_if(output_field_names.begin(), output_field_names.end(),
+                                    [&](const auto& entry) { return entry.first == names[i]; });
+    if (named == output_field_names.end()) {
+      std::string valid;
+      for (const auto& [name, field] : output_field_names) valid += (valid.empty() ? "" : ", ") + std::string(name);
+      doc.fail(key, "unknown field '" + names[i] + "' (valid: " + valid + ")");
+    }
+    const OutputField field = named->second;
+    if (is_interface_field(field) && (model == SurfaceTensionModel::none || config.phases.size() != 2))
+      doc.fail(key, "'" + names[i] + "' is computed only with a surface-tension model and two phases");
+    if (field == OutputField::p_star && (model == SurfaceTensionModel::none || !surface_tension_model<2>(model).force_pressure))
+      doc.fail(key, "'p_star' needs a surface-tension model that replaces the pressure (singularity_free)");
+    if (std::find(config.output_fields.begin(), config.output_fields.end(), field) != config.output_fields.end())
+      doc.fail(key, "'" + names[i] + "' is listed twice");
+    config.output_fields.push_back(field);
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "io/output_fields.hpp"
 #include "kernels/kernel_type.hpp"
 #include "neighbours/pair_storage.hpp"
 #include "scene/interface_config.hpp"
@@ -100,6 +101,7 @@ struct SceneConfig {
   int output_every = 0;       // steps between particle files (> 0)
   int diagnostics_every = 1;  // steps between diagnostics rows (> 0)
   int checkpoint_every = 0;   // steps between checkpoints (0: none)
+  std::vector<OutputField> output_fields;  // point arrays added to the particle files ([output] fields)
 
   Real h() const { return hdx * dx; }
 };

@@ -3,7 +3,7 @@
 // every scene without walls or body forces (mass exact, total momentum conserved to round-off
 // by the pairwise-antisymmetric forces), and with --free-motion the physics of a scene whose
 // particles never meet (velocities unchanged, x(t) = x(0) + v t with periodic wrap, kinetic
-// energy constant).
+// energy constant); the scene's [output] fields are in every particle file.
 // Usage: check_run_output DIR [--free-motion]. Exit code 0 when every check holds.
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -11,6 +11,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -41,7 +42,28 @@ struct Snapshot {
   vtkIdType points = 0;
 };
 
-Snapshot read_vtp(const std::string& path, double time) {
+// The [output] fields a scene asks for: present in every particle file, one finite tuple per
+// point (3 components for the vectors), the reliable flag 0 or 1.
+void check_output_fields(vtkPolyData* poly, const std::string& path, const sphst::SceneConfig& scene) {
+  for (const sphst::OutputField field : scene.output_fields) {
+    const std::string name(std::find_if(sphst::output_field_names.begin(), sphst::output_field_names.end(),
+                                        [&](const auto& e) { return e.second == field; })->first);
+    vtkDataArray* array = poly->GetPointData()->GetArray(name.c_str());
+    check(array != nullptr, path + ": has the [output] field '" + name + "'");
+    if (!array) continue;
+    const bool vector = field == sphst::OutputField::normal || field == sphst::OutputField::acceleration;
+    check(array->GetNumberOfComponents() == (vector ? 3 : 1), path + ": '" + name + "' has its components");
+    check(array->GetNumberOfTuples() == poly->GetNumberOfPoints(), path + ": '" + name + "' has a value per particle");
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+      for (int k = 0; k < array->GetNumberOfComponents(); ++k) {
+        const double v = array->GetComponent(i, k);
+        check(std::isfinite(v), path + ": '" + name + "' is finite");
+        if (field == sphst::OutputField::reliable) check(v == 0 || v == 1, path + ": 'reliable' is 0 or 1");
+      }
+  }
+}
+
+Snapshot read_vtp(const std::string& path, double time, const sphst::SceneConfig& scene) {
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -52,6 +74,7 @@ Snapshot read_vtp(const std::string& path, double time) {
   check(s.points > 0, path + ": has points");
   for (const char* name : {"id", "phase", "mass", "density", "pressure", "velocity", "color"})
     check(poly->GetPointData()->GetArray(name) != nullptr, path + ": has point array '" + name + "'");
+  check_output_fields(poly, path, scene);
   vtkDataArray* id = poly->GetPointData()->GetArray("id");
   vtkDataArray* velocity = poly->GetPointData()->GetArray("velocity");
   if (!id || !velocity) return s;
@@ -144,7 +167,7 @@ int main(int argc, char** argv) {
   const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
   std::vector<Snapshot> snapshots;
   for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
-    snapshots.push_back(read_vtp(dir + "/" + (*it)[2].str(), std::stod((*it)[1].str())));
+    snapshots.push_back(read_vtp(dir + "/" + (*it)[2].str(), std::stod((*it)[1].str()), scene));
   const std::size_t expected_files = static_cast<std::size_t>(steps / scene.output_every + 1 + (steps % scene.output_every != 0));
   check(snapshots.size() == expected_files, "particles.pvd lists step 0, every output step and the last");
   check(pvd.find("particles_000000.vtp") != std::string::npos, "step 0 is written");
