@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash ci/setup.sh
-bash ci/build.sh sphst
+bash ci/build.sh --program-only
 out=out/equilibrium_rod
 ./build/solver/sphst run scenes/morris/equilibrium_rod.toml --out "$out" --overwrite \
   --set discretization.dx=0.04 --set time.t_end=2.0 --set output.every=10

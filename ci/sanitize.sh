@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # clang, libclang-rt-14-dev (libFuzzer and the sanitizer runtimes), llvm (llvm-symbolizer: readable stack traces)
-bash ci/setup.sh clang libclang-rt-14-dev llvm
+bash ci/setup.sh clang libclang-rt-14-dev llvm libgtest-dev python3-scipy python3-mpmath
 build="${SPHST_SANITIZE_BUILD:-build-sanitize}"
 cmake --preset sanitize -B "$build"
 cmake --build "$build" -j "$(nproc)" --target sphst_sanitize_subset
