@@ -22,7 +22,7 @@ set_tests_properties(e2e.flat_interface_short.run e2e.flat_interface_short.outpu
 sphst_run_e2e(rod_output_fields ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml ""
               --set discretization.dx=0.04 --set time.t_end=0.01 --set output.every=5
               "--set=physics.surface_tension={model='singularity_free', sigma=1.0}"
-              "--set=output.fields=['color_smoothed','normal','curvature','reliable','volume','p_star','acceleration']")
+              "--set=output.fields=['color_smoothed','normal','curvature','reliable','volume','p_star','surface_tension_acceleration','acceleration']")
 add_dependencies(sphst_sanitize_subset sphst check_run_output)
 # The same with the single-precision program (SPHST_FLOAT): the same contract, its invariants to
 # float round-off (check_run_output reads the run's real from summary.json).

@@ -250,7 +250,7 @@ TEST_F(SceneTest, OutputFields) {
             (std::vector<OutputField>{OutputField::curvature, OutputField::volume}));
   EXPECT_TRUE(read(csf).output_fields.empty());  // the default output is unchanged
   expect_error(with_fields(csf, "[\"curvatur\"]"), "output.fields.0",
-               "unknown field 'curvatur' (valid: color_smoothed, normal, curvature, reliable, volume, p_star, acceleration)");
+               "unknown field 'curvatur' (valid: color_smoothed, normal, curvature, reliable, volume, p_star, surface_tension_acceleration, acceleration)");
   expect_error(with_fields(flat_interface, "[\"volume\", \"normal\"]"), "output.fields.1",
                "'normal' is computed only with a surface-tension model and two phases");
   expect_error(with_fields(csf, "[\"p_star\"]"), "output.fields.0",

@@ -81,6 +81,12 @@ class FluidModel {
   void evaluate(Particles<Dim>& particles, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates, StageTimers& timers,
                 const NeighbourList<Dim>* wall_neighbours = nullptr) const;
 
+  // The surface-tension model's acceleration alone at the state of the last evaluate() (its
+  // interface fields in `rates`), written over `out` (an [output] field; the singularity-free
+  // form's p* is its other part). The same sums evaluate() added to the acceleration.
+  void surface_tension_acceleration(const Particles<Dim>& particles, const NeighbourList<Dim>& neighbours,
+                                    const Rates<Dim>& rates, std::span<Vec<Dim>> out) const;
+
   // Sum of m u(rho) over owned particles (storage order).
   Real compressional_energy(const Particles<Dim>& particles) const;
   // -sum m g . x over owned particles (0 without gravity).

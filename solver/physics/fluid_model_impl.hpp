@@ -222,6 +222,15 @@ void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
 }
 
 template <int Dim>
+void FluidModel<Dim>::surface_tension_acceleration(const Particles<Dim>& p, const NeighbourList<Dim>& neighbours,
+                                                   const Rates<Dim>& rates, std::span<Vec<Dim>> out) const {
+  std::fill(out.begin(), out.end(), Vec<Dim>::Zero());
+  if (!surface_tension_) return;
+  for_each_surface_tension_input<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface,
+                                      [&](const SurfaceTensionInputs<Dim>& in) { surface_tension_->add_acceleration(in, out); });
+}
+
+template <int Dim>
 void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neighbours, Rates<Dim>& rates,
                                StageTimers& timers, const NeighbourList<Dim>* wall_neighbours) const {
   if (p.walls > 0 && !wall_neighbours) throw std::invalid_argument("FluidModel::evaluate: wall particles need their neighbour list");

@@ -59,10 +59,10 @@ CheckpointFile open_restart(const std::filesystem::path& file, const SceneConfig
 }
 
 // The point arrays of the scene's [output] fields at the simulation's current state (views of its
-// arrays; `scratch` holds those that are computed: volume, reliable).
+// arrays; the scratch arrays hold those that are computed: reliable, volume, the surface-tension acceleration).
 template <int Dim>
 ExtraPointArrays<Dim> output_arrays(const SceneConfig& scene, const Simulation<Dim>& sim,
-                                    std::array<std::vector<Real>, 2>& scratch) {
+                                    std::array<std::vector<Real>, 2>& scratch, std::vector<Vec<Dim>>& vector_scratch) {
   ExtraPointArrays<Dim> extra;
   const Particles<Dim>& p = sim.particles();
   const Rates<Dim>& r = sim.rates();
@@ -83,6 +83,11 @@ ExtraPointArrays<Dim> output_arrays(const SceneConfig& scene, const Simulation<D
         extra.scalars.emplace_back("volume", scratch[1]);
         break;
       case OutputField::p_star: extra.scalars.emplace_back("p_star", owned(r.force_pressure)); break;
+      case OutputField::surface_tension_acceleration:
+        vector_scratch.resize(n);
+        sim.model().surface_tension_acceleration(p, sim.neighbours(), r, vector_scratch);
+        extra.vectors.emplace_back("surface_tension_acceleration", vector_scratch);
+        break;
       case OutputField::acceleration: extra.vectors.emplace_back("acceleration", owned(r.acceleration)); break;
     }
   }
@@ -155,10 +160,11 @@ RunSummary run(const SceneConfig& scene, const SceneDocument& document, const Ru
     ProgressReporter progress(step, t, scene.t_end, summary.particles, options.terminal, options.progress_interval);
 
     std::array<std::vector<Real>, 2> output_scratch;
+    std::vector<Vec<Dim>> output_vector_scratch;
     auto write_particles = [&] {
       sim.timers().time("output", [&] {
         pvd.add(t, write_particles_vtp(options.out_dir, step, t, sim.particles(), sim.domain(),
-                                       output_arrays(scene, sim, output_scratch)));
+                                       output_arrays(scene, sim, output_scratch, output_vector_scratch)));
       });
     };
     auto write_checkpoint_now = [&] {

@@ -201,6 +201,8 @@ void read_output(SceneDocument& doc, SceneConfig& config) {
     const OutputField field = named->second;
     if (is_interface_field(field) && (model == SurfaceTensionModel::none || config.phases.size() != 2))
       doc.fail(key, "'" + names[i] + "' is computed only with a surface-tension model and two phases");
+    if (field == OutputField::surface_tension_acceleration && model == SurfaceTensionModel::none)
+      doc.fail(key, "'surface_tension_acceleration' needs a surface-tension model");
     if (field == OutputField::p_star && (model == SurfaceTensionModel::none || !surface_tension_model<2>(model).force_pressure))
       doc.fail(key, "'p_star' needs a surface-tension model that replaces the pressure (singularity_free)");
     if (std::find(config.output_fields.begin(), config.output_fields.end(), field) != config.output_fields.end())

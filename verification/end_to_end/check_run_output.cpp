@@ -51,7 +51,7 @@ void check_output_fields(vtkPolyData* poly, const std::string& path, const sphst
     vtkDataArray* array = poly->GetPointData()->GetArray(name.c_str());
     check(array != nullptr, path + ": has the [output] field '" + name + "'");
     if (!array) continue;
-    const bool vector = field == sphst::OutputField::normal || field == sphst::OutputField::acceleration;
+    const bool vector = sphst::is_vector_field(field);
     check(array->GetNumberOfComponents() == (vector ? 3 : 1), path + ": '" + name + "' has its components");
     check(array->GetNumberOfTuples() == poly->GetNumberOfPoints(), path + ": '" + name + "' has a value per particle");
     for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
