@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "particles/particles.hpp"
+#include "scene/scene_config.hpp"
 #include "run/diagnostics.hpp"
 #include "setup/scene_domain.hpp"
 
@@ -45,6 +47,27 @@ inline Real equal_volume_radius(int dim, Real volume) {
   return dim == 2 ? std::sqrt(volume / std::numbers::pi) : std::cbrt(3 * volume / (4 * std::numbers::pi));
 }
 inline Real sphere_surface(int dim, Real radius) { return dim == 2 ? 2 * std::numbers::pi * radius : 4 * std::numbers::pi * radius * radius; }
+
+// The drop a scene places: its first region of phase 1 that is a disc, sphere or box (not a band),
+// with its centre and nominal radius (a box's: that of the disc or ball of its area or volume).
+struct NominalDrop {
+  std::array<Real, 3> center{};
+  Real radius = 0;
+};
+inline std::optional<NominalDrop> nominal_drop(const SceneConfig& scene) {
+  for (const RegionConfig& r : scene.regions) {
+    if (r.phase != 1 || r.shape == RegionConfig::Shape::band) continue;
+    NominalDrop drop;
+    Real volume = 1;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(scene.dim); ++k) {
+      drop.center[k] = r.shape == RegionConfig::Shape::ball ? r.center[k] : 0.5 * (r.min[k] + r.max[k]);
+      volume *= r.max[k] - r.min[k];
+    }
+    drop.radius = r.shape == RegionConfig::Shape::ball ? r.radius : equal_volume_radius(scene.dim, volume);
+    return drop;
+  }
+  return std::nullopt;
+}
 
 // Measures the drop (phase 1) at time t in the frame of its centroid (d: the state's diagnostics); positions by minimum image from the
 // nominal centre, so a drop across the periodic boundary is measured whole.

@@ -19,20 +19,6 @@
 namespace sphst::analysis {
 namespace {
 
-// The first region of phase 1 that is a drop: a disc or sphere, or a box (its equal-area circle).
-const RegionConfig* drop_region(const SceneConfig& scene) {
-  for (const RegionConfig& r : scene.regions)
-    if (r.phase == 1 && r.shape != RegionConfig::Shape::band) return &r;
-  return nullptr;
-}
-
-double nominal_radius(const RegionConfig& r, int dim) {
-  if (r.shape == RegionConfig::Shape::ball) return r.radius;
-  double volume = 1;
-  for (int k = 0; k < dim; ++k) volume *= r.max[static_cast<std::size_t>(k)] - r.min[static_cast<std::size_t>(k)];
-  return equal_volume_radius(dim, volume);
-}
-
 std::optional<EnergyBudget> read_energy(const std::filesystem::path& csv) {
   std::ifstream in(csv);
   std::string header, line, first, last;
@@ -62,16 +48,11 @@ std::optional<EnergyBudget> read_energy(const std::filesystem::path& csv) {
 template <int Dim>
 void measure_files(const std::filesystem::path& dir, const SceneConfig& scene, RunAnalysis& a) {
   const Domain<Dim> domain = make_domain<Dim>(scene);
-  const RegionConfig* region = drop_region(scene);
   Vec<Dim> center = Vec<Dim>::Zero();
-  if (region)
-    for (int k = 0; k < Dim; ++k) {
-      const auto s = static_cast<std::size_t>(k);
-      center[k] = region->shape == RegionConfig::Shape::ball ? region->center[s] : 0.5 * (region->min[s] + region->max[s]);
-    }
+  for (int k = 0; k < Dim; ++k) center[k] = a.has_drop ? nominal_drop(scene)->center[static_cast<std::size_t>(k)] : 0;
   for (const PvdSeries::Entry& entry : read_pvd(dir / "particles.pvd")) {
     const Particles<Dim> p = read_particles_vtp<Dim>(dir / entry.file);
-    if (region) a.samples.push_back(measure_drop(p, domain, compute_diagnostics(p), entry.time, center, a.radius, a.support, scene.dx));
+    if (a.has_drop) a.samples.push_back(measure_drop(p, domain, compute_diagnostics(p), entry.time, center, a.radius, a.support, scene.dx));
     else a.samples.push_back(DropSample{.t = entry.time, .max_speed = compute_diagnostics(p).max_speed});
     ++a.files;
   }
@@ -84,9 +65,9 @@ RunAnalysis analyse_run(const std::filesystem::path& dir) {
   const SceneConfig scene = read_scene_config(document);
   RunAnalysis a;
   a.dim = scene.dim;
-  const RegionConfig* region = drop_region(scene);
-  a.has_drop = region != nullptr && scene.phases.size() == 2;
-  if (a.has_drop) a.radius = nominal_radius(*region, scene.dim);
+  const std::optional<NominalDrop> drop = nominal_drop(scene);
+  a.has_drop = drop.has_value() && scene.phases.size() == 2;
+  if (a.has_drop) a.radius = drop->radius;
   a.support = make_evaluation_context(scene).support;
   a.sigma = scene.physics.surface_tension.sigma;
   a.mu = scene.phases.size() > 1 ? scene.phases[1].mu : scene.phases[0].mu;

@@ -102,24 +102,6 @@ SceneConfig drop_case_scene(const DropCaseConfig& config) {
 
 namespace {
 
-// The drop's nominal radius: the disc's (ball's), or the equal-area circle's for the square.
-Real nominal_radius(const SceneConfig& scene) {
-  const RegionConfig& r = scene.regions.at(0);
-  if (r.shape == RegionConfig::Shape::ball) return r.radius;
-  return std::sqrt((r.max[0] - r.min[0]) * (r.max[1] - r.min[1]) / std::numbers::pi);
-}
-
-template <int Dim>
-Vec<Dim> nominal_center(const SceneConfig& scene) {
-  const RegionConfig& r = scene.regions.at(0);
-  Vec<Dim> c;
-  for (int k = 0; k < Dim; ++k) {
-    const auto s = static_cast<std::size_t>(k);
-    c[k] = r.shape == RegionConfig::Shape::ball ? r.center[s] : 0.5 * (r.min[s] + r.max[s]);
-  }
-  return c;
-}
-
 template <int Dim>
 DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& scene) {
   Simulation<Dim> sim(scene, make_particles<Dim>(scene));
@@ -129,7 +111,8 @@ DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& sc
   result.config.kernel = scene.kernel;
   result.config.hdx = scene.hdx;
   result.dim = Dim;
-  result.radius = nominal_radius(scene);
+  const analysis::NominalDrop drop = analysis::nominal_drop(scene).value();  // every drop case places one
+  result.radius = drop.radius;
   result.support = sim.model().support();
   result.dx = scene.dx;
   result.mu = scene.phases.at(1).mu;
@@ -141,7 +124,8 @@ DropCaseResult run_drop_case(const DropCaseConfig& config, const SceneConfig& sc
   result.fixed_dt = scene.dt;
   result.initial_limits = sim.time_step_limits(sim.diagnostics().max_speed);
   check_fixed_time_step(scene, result.initial_limits);  // as `sphst run` does: a run past a limit by mistake reports garbage
-  const Vec<Dim> center = nominal_center<Dim>(scene);
+  Vec<Dim> center;
+  for (int k = 0; k < Dim; ++k) center[k] = drop.center[static_cast<std::size_t>(k)];
   const auto start = std::chrono::steady_clock::now();
   result.samples.push_back(analysis::measure_drop(sim.particles(), domain, sim.diagnostics(), 0, center, result.radius, result.support, result.dx));
   const TimeLoop loop{.t_end = scene.t_end, .blowup_ke_factor = scene.time.blowup_ke_factor, .fixed_dt = scene.dt};
