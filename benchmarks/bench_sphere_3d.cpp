@@ -1,4 +1,4 @@
-// Whole-step cost of the 3D static sphere (scenes/sphere_3d/static_sphere.toml: Wendland C2,
+// Whole-step cost of the 3D static sphere (verification/cases/sphere_3d/static_sphere.toml: Wendland C2,
 // hdx 1.5, 30 particles across, 27 000 particles, Morris viscosity), for each surface-tension
 // model, with the Verlet list reused (the scene's default skin) and rebuilt every step (skin 0),
 // on 1 and 2 threads, with full and compact pair storage, at the scene's automatic time step at
@@ -22,7 +22,7 @@ constexpr const char* pair_storages[] = {"full", "compact"};
 // The static sphere with a surface-tension model, pair storage, skin and particles across (30:
 // the scene's own dx).
 SceneConfig sphere_scene(const char* model, const char* storage, bool reuse, long across) {
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/sphere_3d/static_sphere.toml");
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/sphere_3d/static_sphere.toml");
   doc.apply_override(std::string("physics.surface_tension={model=\"") + model + "\", sigma=1.0}");
   doc.apply_override(std::string("discretization.pair_storage=\"") + storage + "\"");
   char spacing[64];

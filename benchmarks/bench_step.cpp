@@ -25,7 +25,7 @@ const std::vector<std::pair<const char*, std::vector<std::string>>> variants = {
 void BM_Step(benchmark::State& state) {
   const auto& [name, overrides] = variants[static_cast<std::size_t>(state.range(0))];
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/static_interface/static_flat_interface.toml");
   for (const auto& o : overrides) doc.apply_override(o);
   const SceneConfig scene = read_scene_config(doc);
   Simulation<2> sim(scene, make_particles<2>(scene));

@@ -7,7 +7,7 @@
 The process: `sphst run` for a few steps of each configuration, its peak resident set (maximum
 RSS, read with getrusage in a Python process of its own that does nothing else, so the figure is
 that run's alone), divided by the particles. The configurations are the speed issue's:
-  3D: the static sphere (scenes/sphere_3d/static_sphere.toml, Wendland C2, hdx 1.5, CSF) at 60
+  3D: the static sphere (verification/cases/sphere_3d/static_sphere.toml, Wendland C2, hdx 1.5, CSF) at 60
       particles across (216 000 particles);
   2D: the static flat interface with CSF, cubic spline, hdx 1.5 (the reference scene of
       bench_static_interface) at about 1e6 particles;
@@ -28,8 +28,8 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SPHERE = ROOT / "scenes/sphere_3d/static_sphere.toml"
-FLAT = ROOT / "scenes/static_flat_interface.toml"
+SPHERE = ROOT / "verification/cases/sphere_3d/static_sphere.toml"
+FLAT = ROOT / "verification/cases/static_interface/static_flat_interface.toml"
 NX_2D = 708  # particles across 0.5: 2 x 708^2 = 1.0e6 particles (BM_Scaling's 1e6 instance)
 CONFIGURATIONS = {
     "3D static sphere, 60 across": (SPHERE, ["discretization.dx=0.016666666666666666", "time.t_end=0.0015"]),

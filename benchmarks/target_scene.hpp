@@ -1,6 +1,6 @@
 #pragma once
 // The speed issue's target scene for the benchmarks: the static flat interface (docs/formulation.md
-// §6.1, scenes/static_flat_interface.toml) with a kernel, a surface-tension model (sigma = 1) and
+// §6.1, verification/cases/static_interface/static_flat_interface.toml) with a kernel, a surface-tension model (sigma = 1) and
 // dx; in 3D the same band in a periodic 0.4 x 1 x 0.4 box.
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +14,7 @@ namespace sphst {
 
 template <int Dim>
 SceneConfig target_scene(const char* kernel, const char* model, double dx) {
-  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
+  SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/static_interface/static_flat_interface.toml");
   char spacing[64];
   std::snprintf(spacing, sizeof spacing, "discretization.dx=%.17g", dx);
   std::vector<std::string> overrides = {std::string("discretization.kernel=\"") + kernel + "\"", spacing,

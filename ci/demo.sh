@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 bash ci/setup.sh
 bash ci/build.sh --program-only
 out=out/equilibrium_rod
-./build/solver/sphst run scenes/morris/equilibrium_rod.toml --out "$out" --overwrite \
+./build/solver/sphst run verification/cases/morris/equilibrium_rod.toml --out "$out" --overwrite \
   --set discretization.dx=0.04 --set time.t_end=2.0 --set output.every=10
 ./build/solver/sphst analyse "$out"
 /usr/bin/python3 reports/plot_run_analysis.py "$out"

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Writes (or checks) reference/data/prosperetti_capillary_wave.csv, the table the capillary-wave
-gate and study (verification/capillary_wave/) compare the SPH amplitude with.
+gate and study (verification/cases/capillary_wave/) compare the SPH amplitude with.
 
     capillary_wave_table.py           # rewrite the table
     capillary_wave_table.py --check   # exit 1 unless the stored table is what this script writes
                                       # (header exactly, values to 1e-10: another libm may differ in the last digit)
 
 The parameters (sigma, rho of both phases, mu, wavelength, amplitude) come from
-scenes/capillary_wave/capillary_wave.toml; the values from analytic.py:prosperetti_amplitude
+verification/cases/capillary_wave/capillary_wave.toml; the values from analytic.py:prosperetti_amplitude
 (Prosperetti 1981, tested in test_analytic.py), at t = 0, 0.001, ..., 2.5. Columns: a/a0 for the
 scene's sigma, and a/a0 for 2 sigma (the gate shows that a factor-2 force error fails it). The
 C++ reader interpolates linearly: the error is at most dt^2/8 max|a''| = 1.5e-5 a0 (|a''| <=
@@ -23,7 +23,7 @@ import numpy as np
 from analytic import prosperetti_amplitude
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-SCENE = ROOT / "scenes/capillary_wave/capillary_wave.toml"
+SCENE = ROOT / "verification/cases/capillary_wave/capillary_wave.toml"
 TABLE = ROOT / "reference/data/prosperetti_capillary_wave.csv"
 DT, T_END = 1e-3, 2.5
 
@@ -47,7 +47,7 @@ def table_text():
     a2 = prosperetti_amplitude(t, 1.0, p["k"], 2 * p["sigma"], *args[2:])
     lines = ["# Prosperetti (1981) amplitude a(t)/a0 of a capillary wave released from rest between two infinitely deep",
              "# fluids of equal kinematic viscosity: reference/analytic.py:prosperetti_amplitude, written by",
-             "# reference/capillary_wave_table.py from scenes/capillary_wave/capillary_wave.toml (do not edit).",
+             "# reference/capillary_wave_table.py from verification/cases/capillary_wave/capillary_wave.toml (do not edit).",
              "# parameters: " + " ".join(f"{key}={value!r}" for key, value in p.items()),
              "t,a_over_a0,a_over_a0_sigma2"]
     lines += [f"{ti:.3f},{ai:.12e},{bi:.12e}" for ti, ai, bi in zip(t, a, a2)]

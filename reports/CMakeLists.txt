@@ -3,8 +3,7 @@
 # run the short or the whole plan of every study (each study one thread, as many at a time as
 # there are cores; the plan and its time estimate are printed first; a stopped plan resumes) into
 # build/report_quick/ and build/report_full/. The source tree is never written.
-set(REPORT_PROGRAMS morris_study static_interface_study capillary_wave_study three_phase_study hydrostatic_study
-                    geometry_convergence stability_study)
+get_property(REPORT_PROGRAMS GLOBAL PROPERTY SPHST_REPORT_PROGRAMS)  # every study program of the cases
 set(REPORT_SCRIPT ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/make_report.py --build ${PROJECT_BINARY_DIR})
 add_custom_target(report COMMAND ${REPORT_SCRIPT} --out ${PROJECT_BINARY_DIR}/report DEPENDS sphst USES_TERMINAL VERBATIM)
 foreach(plan quick full)

@@ -3,8 +3,10 @@ the papers it cites) concluded, what Brackbill et al. (1992) published, and what
 measured, each verdict computed from the study results (no number here is typed in by hand
 except the published ones, each with its source).
 """
-import static_interface_report as static
+import cases
 from morris_runs import summary_rows
+
+static = cases.load_section("static_interface")  # its table readers
 
 # Brackbill, Kothe & Zemach (1992), J. Comput. Phys. 100:335-354, static cylinder (docs/formulation.md
 # §7): mean pressure jump over sigma/R between these bounds for their smoothed methods on grids

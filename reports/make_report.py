@@ -32,7 +32,6 @@ import re
 import dataclasses
 import datetime
 import gzip
-import itertools
 import json
 import os
 import pathlib
@@ -42,8 +41,10 @@ import sys
 import threading
 import time
 
+import cases
 import claims
-from report_layout import move_long_tables, with_contents
+import precision_study
+from report_layout import demote_to, move_long_tables, with_contents
 from study_io import current_fingerprint, read_record, read_rows, record_fingerprint, table_path
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
@@ -63,96 +64,7 @@ PLANS = {"stored": Plan("stored", False, False, False), "pipeline": Plan("pipeli
          "quick": Plan("quick", True, False, True), "full": Plan("full", False, False, True)}
 
 
-@dataclasses.dataclass
-class Study:
-    name: str                 # folder under OUT/studies
-    record: str               # the "study" its provenance.json names (full mode)
-    program: str              # its path under BUILD/verification
-    args: list                # "{dir}" stands for the output folder
-    quick_args: list = None   # None: not part of the quick report
-    quick_record: str = None  # the record's name in quick mode, when not record + "_quick"
-    inputs: tuple = ()        # source files whose change makes a result stale
-    section: str = ""         # the report section that reads it
-    takes_model: bool = False  # the program takes --model (the pipeline plan runs csf only)
-
-    def command(self, build, directory, plan):
-        args = (self.quick_args if plan.quick else self.args) + (["--model", "csf"] if plan.one_model and self.takes_model else [])
-        return [str(build / "verification" / self.program)] + [a.replace("{dir}", str(directory)) for a in args]
-
-    def record_name(self, quick):
-        """The study its provenance.json names: a quick run's carries "_quick" (or quick_record)."""
-        return (self.quick_record or self.record + "_quick") if quick else self.record
-
-
-MORRIS_CASES = ("oscillating_rod", "equilibrium_rod", "square_droplet")
-SPHERE_CASES = ("oscillating_sphere", "static_sphere")  # morris_study's 3D cases (reports/sphere_report.py)
-DENSITY_RATIO_SCENES = {"density_ratio_static_drop": "scenes/density_ratio/static_drop.toml",  # density_ratio_report.py
-                        "density_ratio_oscillating_drop": "scenes/density_ratio/oscillating_drop.toml"}
-STATIC_SCENE = ("scenes/static_flat_interface.toml",)  # the static-interface cases start from it
-STUDIES = [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-                 inputs=(f"scenes/morris/{c}.toml",), section="morris", takes_model=True) for c in MORRIS_CASES] + [
-] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-          inputs=(f"scenes/sphere_3d/{c}.toml",), section="sphere", takes_model=True) for c in SPHERE_CASES] + [
-] + [Study(f"morris_{c}", f"morris_{c}", "morris_study", [c, "{dir}"], [c, "{dir}", "--quick"],
-          inputs=(scene,), section="density_ratio", takes_model=True) for c, scene in DENSITY_RATIO_SCENES.items()] + [
-    Study("static_interface", "static_interface", "static_interface_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=STATIC_SCENE, section="static_interface", takes_model=True),
-    Study("static_interface_mu", "static_interface", "static_interface_study", ["{dir}", "--base-h", "--mu", "0.01"],
-          inputs=STATIC_SCENE, section="static_interface"),
-    Study("static_interface_mu001", "static_interface", "static_interface_study",
-          ["{dir}", "--base-h", "--kernel", "quintic", "--mu", "0.001"], inputs=STATIC_SCENE, section="static_interface"),
-    Study("static_interface_shift", "static_interface", "static_interface_study",
-          ["{dir}", "--base-h", "--kernel", "quintic", "--shifting", "2"], inputs=STATIC_SCENE, section="static_interface"),
-    Study("capillary_wave", "capillary_wave", "capillary_wave_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=("scenes/capillary_wave/capillary_wave.toml",), section="capillary_wave", takes_model=True),
-    Study("hydrostatic_column", "hydrostatic_column", "hydrostatic_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=("scenes/walls/hydrostatic_column.toml",), section="hydrostatic"),
-    Study("three_phase", "three_phase", "three_phase_study", ["{dir}"], ["{dir}", "--quick"],
-          inputs=("scenes/three_phase/neumann_lens.toml", "scenes/three_phase/neumann_lens_unequal.toml"),
-          section="three_phase", takes_model=True),
-    Study("geometry_convergence", "geometry_convergence_full", "geometry_convergence",
-          ["--subset", "full", "--threads", "1", "--out", "{dir}"], ["--subset", "fast", "--threads", "1", "--out", "{dir}"],
-          quick_record="geometry_convergence_fast", section="geometry"),
-]
-
-# Accuracy against cost (reports/accuracy_cost.py): one morris_study run per configuration, under its own record
-# name (accuracy_cost_CASE, never read as the Morris study), and the geometry study's timed subset for the circle.
-ACCURACY_COST_MU = {"oscillating_rod": "0.05"}  # the viscosity whose exact period (viscous_rod.py) the fits approach
-ACCURACY_COST_GRID = {  # (models, kernels, hdx, resolutions): products, their union is the grid
-    "equilibrium_rod": [(("csf", "singularity_free", "stress"), ("cubic", "quintic", "wendland_c2", "wendland_c4"),
-                         ("1.0", "1.5"), (25, 50))],
-    "oscillating_rod": [(("csf", "singularity_free"), ("cubic", "quintic", "wendland_c2"), ("1.0", "1.5"), (25, 50)),
-                        # 100 across: not the quintic (an estimated 7 CPU minutes a run, 8 x its 50-across run: left out)
-                        (("csf", "singularity_free"), ("cubic", "wendland_c2"), ("1.5",), (100,))],
-}
-ACCURACY_COST_QUICK = {("csf", "cubic", "1.5", 25), ("csf", "wendland_c2", "1.5", 25)}  # per case, the quick report's runs
-
-
-def grid_configurations(products):
-    return list(dict.fromkeys(itertools.chain.from_iterable(itertools.product(*p) for p in products)))
-
-
-def accuracy_cost_run(case, model, kernel, hdx, n, prefix=""):
-    """The morris_study run of one configuration of a case's accuracy-cost study (folder prefix + NAME)."""
-    record = f"accuracy_cost_{case}"
-    args = [case, "{dir}", "--model", model, "--kernel", kernel, "--hdx", hdx, "--resolution", str(n)]
-    args += ["--mu", ACCURACY_COST_MU[case]] if case in ACCURACY_COST_MU else []
-    quick = (model, kernel, hdx, n) in ACCURACY_COST_QUICK
-    return Study(f"{prefix}{model}_{kernel}_hdx{hdx}_n{n}", record, "morris_study", args + ["--study", record],
-                 args + ["--quick", "--study", record + "_quick"] if quick else None,
-                 inputs=(f"scenes/morris/{case}.toml",), section=record)
-
-
-ACCURACY_COST_CIRCLE = Study("accuracy_cost_circle", "geometry_convergence_cost", "geometry_convergence",
-                             ["--subset", "cost", "--threads", "1", "--out", "{dir}"],
-                             ["--subset", "cost_fast", "--threads", "1", "--out", "{dir}"],
-                             quick_record="geometry_convergence_cost_fast", section="accuracy_cost_circle")
-STUDIES += [accuracy_cost_run(case, *c, prefix=f"accuracy_cost_{case}/")
-            for case, grid in ACCURACY_COST_GRID.items() for c in grid_configurations(grid)] + [ACCURACY_COST_CIRCLE]
-
-# The stability map (verification/stability/study_main.cpp; its section: reports/stability_map.py --section OUT DIR).
-STUDIES.append(Study("stability", "stability_map", "stability/stability_study", ["{dir}", "--jobs", "2"], ["{dir}", "--quick"],
-                     inputs=("scenes/morris/equilibrium_rod.toml",), section="stability", takes_model=True))
+STUDIES = cases.all_studies()  # every study of the registered cases in the report (verification/cases/cases.txt)
 
 
 def stored_results(results_dir):
@@ -174,7 +86,7 @@ def reusable(study, build, directory, plan):
     if record["command"].split() != study.command(build, directory, plan):  # the same program (build) and arguments
         return False
     made = (directory / "provenance.json").stat().st_mtime
-    sources = [pathlib.Path(study.command(build, directory, plan)[0])] + [SOURCE / i for i in study.inputs]
+    sources = [pathlib.Path(study.command(build, directory, plan)[0])] + [pathlib.Path(i) for i in study.inputs]
     return all(made > s.stat().st_mtime for s in sources)
 
 
@@ -208,38 +120,29 @@ def wait_with_cpu(process):
     return process.returncode, rusage.ru_utime + rusage.ru_stime
 
 
-def group(study):
-    """The provenance table's row of a study's results: one per accuracy-cost study, else its own (None)."""
-    return study.section if study.section.startswith("accuracy_cost_") else None
-
-
-def demote(markdown, levels=1):
-    """Headings one level down, so a section's own '#' title nests under the report's."""
-    return "\n".join("#" * levels + line if line.startswith("#") else line for line in markdown.splitlines())
-
-
-def demote_to(markdown, level):
-    """Headings shifted so that the first is at the given level (the others keep their depth below it)."""
-    first = next((len(line) - len(line.lstrip("#")) for line in markdown.splitlines() if line.startswith("#")), level)
-    return demote(markdown, max(0, level - first))
-
-
 CLAIMS_HEADING = "## Claims: what the seed report and Morris (2000) concluded, and what we measured"  # the first section
 
-# The sections written by reports/NAME_report.py OUT DIRS (OUT/NAME.md), in the report's order after the claims
-# (static_interface comes after them, demoted).
-SECTIONS = ("static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic", "three_phase")
+def case_section(case_name, out, directories):
+    """One case's section (its module's section(out, folders)), its headings from level 2."""
+    return demote_to(cases.case(case_name).section.section(out, directories), 2)
 
 
-def run_sections(commands, jobs):
-    """Runs the section scripts [(script, arguments)] of reports/, `jobs` at a time (each writes its own files)."""
-    def run(command):
-        script, arguments = command
-        return subprocess.run([sys.executable, str(REPORTS / script)] + [str(a) for a in arguments]).returncode
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        failed = [c[0] for c, status in zip(commands, pool.map(run, commands)) if status != 0]
+def run_sections(section_dirs, out, jobs):
+    """{case: markdown} of the cases in the report with results, each section in its own process, `jobs` at a time
+    (each writes its own figures into OUT)."""
+    names = [c.name for c in cases.registered() if c.in_report and section_dirs.get(c.name)]
+    with concurrent.futures.ProcessPoolExecutor(max_workers=max(1, jobs)) as pool:
+        futures = {n: pool.submit(case_section, n, out, section_dirs[n]) for n in names}
+        failed, texts = [], {}
+        for name, future in futures.items():
+            try:
+                texts[name] = future.result()
+            except Exception as error:  # a section's failure names the section, then stops the report
+                print(f"make_report: the {name} section failed: {error!r}", flush=True)
+                failed.append(name)
     if failed:
-        sys.exit(f"make_report: section scripts failed: {', '.join(failed)}")
+        sys.exit(f"make_report: sections failed: {', '.join(failed)}")
+    return texts
 
 
 def study_wall_seconds(directory):
@@ -281,45 +184,15 @@ def provenance_table(used, fingerprint):
     return lines
 
 
-def accuracy_cost_commands(out, section_dirs):
-    """The section scripts of the accuracy-cost studies of the plan (accuracy_cost.py --section)."""
-    return [("accuracy_cost.py", ["--section", section.removeprefix("accuracy_cost_"), out] + directories)
-            for section, directories in section_dirs.items() if section.startswith("accuracy_cost_")]
+MEASUREMENTS = REPORTS / "results"  # the stored results, and the speed and precision measurements (not studies make_report runs)
 
 
-def accuracy_cost_section(out, section_dirs):
-    """The accuracy-cost studies' sections, as accuracy_cost_commands wrote them."""
-    studies = [s for s in section_dirs if s.startswith("accuracy_cost_")]
-    if not studies:
-        return []
-    return ["## Accuracy against cost", "",
-            "For each case with an exact answer, the error of every configuration (surface-tension model or curvature "
-            "form, kernel, hdx, resolution) against its cost, the Pareto front (the configurations no other one beats in "
-            "both), and for a few target errors the cheapest configuration that reaches it (`reports/accuracy_cost.py`). "
-            "Time is measured on one thread (OMP_NUM_THREADS=1); the CPU seconds of the run's process where they were "
-            "recorded (make_report's runner saves them in usage.json; the circle's study measures them itself), else "
-            "its wall seconds. The machine-independent cost is particle-steps (steps × particles to the same simulated "
-            "time) for the drops, the neighbour pairs of the normal and curvature supports for the circle. A "
-            "configuration converges when its error falls at every refinement; the lucky coarse points of the others "
-            "are drawn hollow and tabulated apart.", ""] + \
-        [demote((out / f"{section}.md").read_text(), 1) for section in studies] + [""]
-
-
-MEASUREMENTS = REPORTS / "results"  # the stored speed and precision measurements (not studies make_report runs)
-
-
-def precision_commands(out):
-    """The precision study's section script (precision_study.py --section), when its results are stored."""
-    precision = MEASUREMENTS / "precision"
-    return [("precision_study.py", ["--section", out, precision])] if (precision / "precision.json").exists() else []
-
-
-def speed_precision_section(out):
+def speed_precision_section():
     """The stored speed measurements (reports/results/speed: benchmarks/loop_bound.py's tables) and the precision
-    study (reports/results/precision, rendered by precision_study.py --section): measurements of one machine on one
-    day, shown as stored, never rerun by make_report."""
-    speed = MEASUREMENTS / "speed"
-    if not (out / "precision.md").exists():
+    study (reports/results/precision, precision_study.py): measurements of one machine on one day, shown as stored,
+    never rerun by make_report."""
+    speed, precision = MEASUREMENTS / "speed", MEASUREMENTS / "precision"
+    if not (precision / "precision.json").exists():
         return []
     lines = ["## Speed and precision (stored measurements)", "",
              "Measured once on the 2-core machine of the suite's CI (`reports/results/speed/README.md` gives the commands; "
@@ -328,27 +201,7 @@ def speed_precision_section(out):
     for table in sorted(speed.glob("loop_bound_*.md")):  # a title line, then a heading per kernel
         title, *rest = table.read_text().splitlines()
         lines += [f"### {title}", "", demote_to("\n".join(rest), 4), ""]
-    return lines + [demote_to((out / "precision.md").read_text(), 3), ""]
-
-
-def stability_commands(out, directories):
-    """The stability map's section script (stability_map.py --section OUT DIR) on its first complete result."""
-    complete = [d for d in directories if (read_record(d) or {}).get("status") == "complete"]
-    if not complete:
-        print("make_report: no stability section (no complete stability result)", flush=True)
-        return []
-    if len(complete) > 1:
-        print(f"make_report: {len(complete)} stability results; the section reads {complete[0]}", flush=True)
-    return [("stability_map.py", ["--section", out, complete[0]])]
-
-
-def stability_section(out):
-    """The stability map's section as stability_commands wrote it; [] when it did not run."""
-    if not (out / "stability_map.md").exists():
-        return []
-    text = (out / "stability_map.md").read_text()
-    figure = [] if "stability_map.png" in text else ["![stability map](stability_map.png)", ""]
-    return [demote_to(text, 2), ""] + figure
+    return lines + [demote_to("\n".join(precision_study.stored_section(precision)), 3), ""]
 
 
 def stale_note(used, fingerprint):
@@ -389,12 +242,13 @@ def earlier_seconds(directories):
 
 def estimates_of(to_run, replaced, out, plan):
     """{study name: expected CPU seconds or None}: from an earlier result in OUT/studies, else (a study of a record
-    being regenerated alone) from the stored result it replaces."""
+    being regenerated alone) from the stored result it replaces, else the cost its case.json states."""
     estimates = {}
     for s in to_run:
         earlier = replaced.get(s.record_name(plan.quick), [])
         alone = len([t for t in STUDIES if t.record_name(plan.quick) == s.record_name(plan.quick)]) == 1
-        estimates[s.name] = earlier_seconds([out / "studies" / s.name] + (earlier if alone else []))
+        earlier = earlier_seconds([out / "studies" / s.name] + (earlier if alone else []))
+        estimates[s.name] = earlier if earlier is not None else s.expected_seconds(plan.quick)  # else the case.json's
     return estimates
 
 
@@ -429,7 +283,7 @@ def store_results(plan_studies, replaced, out, results, plan, used):
         for directory in old:
             shutil.rmtree(directory)
         for study, directory in zip(studies, new):
-            target = results / study.name
+            target = results / cases.case(study.case).results / study.name  # the case's stored-results folder
             if target.exists():
                 shutil.rmtree(target)
             shutil.copytree(directory, target)
@@ -438,7 +292,7 @@ def store_results(plan_studies, replaced, out, results, plan, used):
                     with open(table, "rb") as f, gzip.open(table.with_name(table.name + ".gz"), "wb") as g:
                         shutil.copyfileobj(f, g)
                     table.unlink()
-            used[study.name] = ("regenerated", target, group(study))
+            used[study.name] = ("regenerated", target, study.group)
         print(f"make_report: stored {record} in {results} ({len(new)} results, replacing {len(old)} stale)", flush=True)
     return stored_results(results)
 
@@ -450,11 +304,11 @@ def print_plan(plan, to_run, out, jobs, replaced):
     print(f"make_report: plan '{plan.name}': {len(to_run)} studies to run, {jobs} at a time"
           + (f"; estimated {sum(known):.0f} s of CPU, about {sum(known) / max(1, min(jobs, len(to_run))) / 60:.1f} min"
              f" of wall time" if known else "")
-          + (f" ({len(to_run) - len(known)} without an earlier time: not counted)" if len(known) < len(to_run) else ""),
+          + (f" ({len(to_run) - len(known)} without an estimate: not counted)" if len(known) < len(to_run) else ""),
           flush=True)
     for s in to_run:
         estimate = estimates[s.name]
-        print(f"  {s.name}: {'%.0f s' % estimate if estimate is not None else 'no earlier time'}", flush=True)
+        print(f"  {s.name}: {'%.0f s' % estimate if estimate is not None else 'no estimate'}", flush=True)
 
 
 def linked_figures(markdown_text):
@@ -498,7 +352,7 @@ def main():
         folders = stored.get(record, [])
         if folders and not (args.regenerate and freshness([read_record(d) for d in folders], fingerprint) == "stale"):
             for directory in folders:
-                used[f"{record} ({directory.name})"] = ("stored", directory, group(studies[0]))
+                used[f"{record} ({directory.name})"] = ("stored", directory, studies[0].group)
             continue
         replaced[record] = folders  # --regenerate: the stale results the new ones replace
         for study in studies:
@@ -506,10 +360,10 @@ def main():
             if not plan.runs:
                 missing.append(study.name)
             elif reusable(study, build, directory, plan):
-                used[study.name] = ("reused", directory, group(study))
+                used[study.name] = ("reused", directory, study.group)
             else:
                 to_run.append(study)
-                used[study.name] = ("run now", directory, group(study))
+                used[study.name] = ("run now", directory, study.group)
     if args.regenerate and args.budget_minutes is not None:
         later = over_budget(to_run, replaced, out, plan, args.budget_minutes, args.jobs)
         to_run = [s for s in to_run if s.record_name(plan.quick) not in later]
@@ -518,7 +372,7 @@ def main():
             if record in later:
                 used.pop(study.name, None)
                 for directory in replaced.pop(record):
-                    used[f"{record} ({directory.name})"] = ("stored", directory, group(study))
+                    used[f"{record} ({directory.name})"] = ("stored", directory, study.group)
         if later:
             print(f"make_report: left for the next invocation (over the {args.budget_minutes:g}-minute budget): "
                   f"{', '.join(sorted(later))}", flush=True)
@@ -540,26 +394,15 @@ def main():
         stored = store_results(plan_studies, replaced, out, results, plan, used)
     out.mkdir(parents=True, exist_ok=True)
 
-    section_dirs = {}
+    section_dirs = {}  # {case: its result folders}
     for study in plan_studies:
         record = study.record_name(plan.quick)
         directories = [out / "studies" / study.name] if record in replaced else stored.get(record, [])
-        section_dirs.setdefault(study.section, [])
-        section_dirs[study.section] += [d for d in directories if d not in section_dirs[study.section]]
-    for section in ("geometry", "static_interface", "morris", "sphere", "capillary_wave", "density_ratio", "hydrostatic",
-                    "three_phase"):
-        section_dirs.setdefault(section, [])
-    geometry = section_dirs["geometry"][:1]
-    for section in SECTIONS + ("stability_map", "precision", "geometry_table"):  # sections that may not run this time
-        (out / f"{section}.md").unlink(missing_ok=True)
-    commands = [("plot_geometry_convergence.py", [geometry[0], out, "--shapes", "circle"])] if geometry else []  # the figures shown
-    commands += [(f"{section}_report.py", [out] + section_dirs[section]) for section in SECTIONS if section_dirs[section]]
-    commands += accuracy_cost_commands(out, section_dirs) + stability_commands(out, section_dirs.get("stability", []))
-    commands += precision_commands(out)
-    run_sections(commands, args.jobs)
-    accuracy_cost = accuracy_cost_section(out, section_dirs)
-    stability = stability_section(out)
-    speed_precision = speed_precision_section(out)
+        section_dirs.setdefault(study.case, [])
+        section_dirs[study.case] += [d for d in directories if d not in section_dirs[study.case]]
+    for old in [p for pattern in ("*.md", "*.png", "*.csv", "*.html") for p in out.glob(pattern)]:
+        old.unlink()  # the previous report's files: a figure this one does not make must not be linked
+    texts = run_sections(section_dirs, out, args.jobs)
 
     elapsed = time.time() - start
     study_hours = sum(study_wall_seconds(directory) for _, directory, _ in used.values()) / 3600
@@ -575,19 +418,11 @@ def main():
           + (f"No stored result of: {', '.join(missing)} (their sections are left out or say so)." if missing else ""), "",
           stale_note(used, fingerprint), "",
           CLAIMS_HEADING, ""]
-    md += claims.claims_section(section_dirs["static_interface"], section_dirs["morris"])
+    md += claims.claims_section(section_dirs.get("static_interface", []), section_dirs.get("morris", []))
     md += [""]
-    for section in SECTIONS[1:]:
-        md += [(out / f"{section}.md").read_text(), ""] if (out / f"{section}.md").exists() else []
-    if (out / "static_interface.md").exists():
-        md += [demote((out / "static_interface.md").read_text()), "", "![KE](static_interface_ke.png)", "",
-               "![energy](static_interface_energy.png)", ""]
-    if geometry:
-        md += ["## Interface geometry: curvature and normal convergence", "", demote((out / "geometry_table.md").read_text(), 2), ""]
-    md += [f"![{p.stem}]({p.name})" for p in sorted(out.glob("geometry_circle_*.png"))] + [""] if geometry else []
-    md += accuracy_cost
-    md += stability
-    md += speed_precision
+    for text in texts.values():  # in the order of verification/cases/cases.txt
+        md += [text, ""]
+    md += speed_precision_section()
     lines, _ = move_long_tables("\n".join(md).splitlines(), out)  # the sections' texts in lines; provenance stays whole
     lines += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]
     text = "\n".join(with_contents(lines, CLAIMS_HEADING)) + "\n"

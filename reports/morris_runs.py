@@ -16,8 +16,8 @@ from study_io import open_table, table_path
 MODELS = ("csf", "stress", "singularity_free")
 STATUSES = ("ok", "blown_up")
 CASES = ("equilibrium_rod", "square_droplet", "oscillating_rod")  # morris_study's cases and table names
-SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (docs/formulation.md §6.8; reports/sphere_report.py)
-# its density-ratio cases (docs/formulation.md §6.7; reports/density_ratio_report.py)
+SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (docs/formulation.md §6.8; verification/cases/sphere_3d/section.py)
+# its density-ratio cases (docs/formulation.md §6.7; verification/cases/density_ratio/section.py)
 DENSITY_RATIO_CASES = ("density_ratio_static_drop", "density_ratio_oscillating_drop")
 DIM = {"static_sphere": 3, "oscillating_sphere": 3}   # 2 for the others
 MODE = 2                    # the oscillating rod's initial field excites mode 2 (docs/formulation.md §6.5)
@@ -141,7 +141,7 @@ def finished_rows(folder, cases=CASES):
 
 def summary_rows(dirs):
     """The finished runs' summary rows of the folders, one per configuration (Run.key), a later
-    folder's row replacing an earlier one's (what claims.py, scorecard.py, accuracy_cost.py read)."""
+    folder's row replacing an earlier one's (what claims.py, scorecard.py, the accuracy-cost section read)."""
     rows = {}
     for d in dirs:
         for _, table in finished_rows(pathlib.Path(d)):

@@ -33,8 +33,8 @@ import numpy as np
 from study_io import read_record, read_rows
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
-ROD = SOURCE / "scenes/morris/equilibrium_rod.toml"
-ROD_CENTER, ROD_RADIUS = np.array([0.5, 0.5]), 0.25  # scenes/morris/equilibrium_rod.toml
+ROD = SOURCE / "verification/cases/morris/equilibrium_rod.toml"
+ROD_CENTER, ROD_RADIUS = np.array([0.5, 0.5]), 0.25  # verification/cases/morris/equilibrium_rod.toml
 PRECISIONS = {"double": "", "float": "_f32"}  # the suffix of each precision's programs
 ENV = dict(os.environ, OMP_NUM_THREADS="1")
 
@@ -98,10 +98,7 @@ def main():
     parser.add_argument("--no-speed", action="store_true")
     args = parser.parse_args()
     if args.section:
-        stored = json.loads((args.section[1] / "precision.json").read_text())
-        speeds = {tuple(k.split()[:2]) + (int(k.split()[2]),): v for k, v in stored["speed"].items()}
-        (args.section[0] / "precision.md").write_text(
-            "\n".join(section(stored["results"], speeds, stored["results"][0]["particles_across"])) + "\n")
+        (args.section[0] / "precision.md").write_text("\n".join(stored_section(args.section[1])) + "\n")
         return
     if not (args.build and args.out):
         parser.error("--build and --out are needed (or --section)")
@@ -132,6 +129,13 @@ def main():
                                                     "speed": {f"{p} {k} {t}": v for (p, k, t), v in speeds.items()}},
                                                    indent=1) + "\n")
     (out / "precision.md").write_text("\n".join(section(results, speeds, n)) + "\n")
+
+
+def stored_section(folder):
+    """The section's markdown lines from a stored study (FOLDER/precision.json)."""
+    stored = json.loads((pathlib.Path(folder) / "precision.json").read_text())
+    speeds = {tuple(k.split()[:2]) + (int(k.split()[2]),): v for k, v in stored["speed"].items()}
+    return section(stored["results"], speeds, stored["results"][0]["particles_across"])
 
 
 def jump_difference(d, f):

@@ -62,3 +62,14 @@ def move_long_tables(lines, out, prefix="table"):
         result.append(lines[i])
         i += 1
     return result, files
+
+
+def demote(markdown, levels=1):
+    """Headings one level down, so a section's own '#' title nests under the report's."""
+    return "\n".join("#" * levels + line if line.startswith("#") else line for line in markdown.splitlines())
+
+
+def demote_to(markdown, level):
+    """Headings shifted so that the first is at the given level (the others keep their depth below it)."""
+    first = next((len(line) - len(line.lstrip("#")) for line in markdown.splitlines() if line.startswith("#")), level)
+    return demote(markdown, max(0, level - first))

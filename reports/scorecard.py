@@ -29,6 +29,7 @@ import pathlib
 import sys
 import threading
 
+import cases
 import make_report
 from compare import as_number as number
 from convergence import observed_order
@@ -38,24 +39,25 @@ from study_io import read_rows, table_path
 sys.path.insert(0, str(make_report.SOURCE / "reference"))
 import viscous_rod  # noqa: E402
 
+CASES = cases.CASES_DIR
 BUILT_IN = ("csf", "stress", "singularity_free")
 OSCILLATION_MU = 0.005
 T_VISCOUS = 2 * math.pi / viscous_rod.viscous_rod_mode(2, 1.0, 1.0, OSCILLATION_MU, 0.2)[0]  # §6.5: R 0.2, rho = sigma = 1
 
 
 def studies(model, quick):
-    """The runs of one model's scorecard, as make_report Study entries (quick: their short versions)."""
-    morris = lambda case, n, extra=(): make_report.Study(
-        f"{case}_n{n}", f"morris_{case}", "morris_study", [case, "{dir}", "--model", model, "--resolution", str(n), *extra],
-        [case, "{dir}", "--model", model, "--quick", "--resolution", str(n), *extra], inputs=(f"scenes/morris/{case}.toml",))
+    """The runs of one model's scorecard, as Study entries (reports/cases.py) (quick: their short versions)."""
+    morris = lambda case, n, extra=(): cases.Study(
+        f"{case}_n{n}", f"morris_{case}", "morris_study", (case, "{dir}", "--model", model, "--resolution", str(n), *extra),
+        (case, "{dir}", "--model", model, "--quick", "--resolution", str(n), *extra), inputs=(str(CASES / f"morris/{case}.toml"),))
     rod_resolutions = (25,) if quick else (25, 50)
     return [morris("equilibrium_rod", n) for n in rod_resolutions] + [
         morris("square_droplet", 40),
         morris("oscillating_rod", 25 if quick else 50, ("--mu", str(OSCILLATION_MU))),
-        make_report.Study("static_interface", "static_interface", "static_interface_study",
-                          ["{dir}", "--model", model, "--kernel", "quintic", "--base-h", "--mu", "0.01", "--seed", "1"],
-                          ["{dir}", "--model", model, "--kernel", "quintic", "--stages", "1.5/1.5/1.5", "--quick",
-                           "--mu", "0.01", "--seed", "1"], inputs=make_report.STATIC_SCENE)]
+        cases.Study("static_interface", "static_interface", "static_interface_study",
+                    ("{dir}", "--model", model, "--kernel", "quintic", "--base-h", "--mu", "0.01", "--seed", "1"),
+                    ("{dir}", "--model", model, "--kernel", "quintic", "--stages", "1.5/1.5/1.5", "--quick",
+                     "--mu", "0.01", "--seed", "1"), inputs=(str(CASES / "static_interface/static_flat_interface.toml"),))]
 
 
 def static_rows(dirs):

@@ -33,19 +33,23 @@ class Regenerate(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         return done.stdout
 
+    def stored(self):
+        """The stored results, as CASE_RESULTS/STUDY (each case's stored-results folder of its case.json)."""
+        return sorted(str(p.parent.relative_to(self.results)) for p in self.results.rglob("provenance.json"))
+
     def test_spread_resumed_replaced_and_then_idle(self):
         fingerprint = current_fingerprint(BUILD)
         first = self.regenerate("--budget-minutes", "0")  # the first study only
         self.assertIn("left for the next invocation", first)
-        self.assertEqual(sorted(p.name for p in self.results.iterdir()), ["morris_equilibrium_rod"])
+        self.assertEqual(self.stored(), ["morris/morris_equilibrium_rod"])
         second = self.regenerate()
         self.assertIn("1 studies to run", second)  # the other one: the stored one is current
-        self.assertEqual(sorted(p.name for p in self.results.iterdir()), ["hydrostatic_column", "morris_equilibrium_rod"])
-        for folder in self.results.iterdir():
+        self.assertEqual(self.stored(), ["hydrostatic_column/hydrostatic_column", "morris/morris_equilibrium_rod"])
+        for folder in self.results.glob("*/*"):
             self.assertEqual(record_fingerprint(read_record(folder)), fingerprint)
         self.assertNotIn("studies to run", self.regenerate())  # all current: nothing runs
 
-        planted = self.results / "hydrostatic_column" / "provenance.json"  # a result made by other code
+        planted = self.results / "hydrostatic_column" / "hydrostatic_column" / "provenance.json"  # a result made by other code
         record = json.loads(planted.read_text())
         record["provenance"]["physics_fingerprint"] = "0" * 16
         planted.write_text(json.dumps(record))
@@ -54,7 +58,7 @@ class Regenerate(unittest.TestCase):
         self.assertIn("1 studies to run", plan)
         self.assertRegex(plan, r"hydrostatic_column: \d+ s")  # estimated from the stale result it replaces
         self.assertIn("replacing 1 stale", self.regenerate())
-        self.assertEqual(record_fingerprint(read_record(self.results / "hydrostatic_column")), fingerprint)
+        self.assertEqual(record_fingerprint(read_record(self.results / "hydrostatic_column" / "hydrostatic_column")), fingerprint)
 
 
 if __name__ == "__main__":

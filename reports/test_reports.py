@@ -17,10 +17,12 @@ import unittest
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-import accuracy_cost  # noqa: E402
+import cases  # noqa: E402
 import make_report  # noqa: E402
 import morris_numbers  # noqa: E402
 import morris_runs  # noqa: E402
+
+accuracy_cost = cases.load_section("accuracy_cost")
 
 HEADER = "label,case,model,kernel,hdx,particles_across,mu,pressure_jump,wall_seconds\n"
 
@@ -94,7 +96,7 @@ class Reuse(unittest.TestCase):
         program.write_text("")
         past = time.time() - 100
         os.utime(program, (past, past))
-        entry = make_report.Study("rod", "morris_equilibrium_rod", "morris_study", ["equilibrium_rod", "{dir}"])
+        entry = cases.Study("rod", "morris_equilibrium_rod", "morris_study", ("equilibrium_rod", "{dir}"))
         folder = tmp / "rod"
         command = " ".join(entry.command(tmp, folder, make_report.PLANS['full']))
         study(folder, [], command=command)
@@ -171,7 +173,7 @@ class AccuracyCostSection(unittest.TestCase):
                 run(lucky, 25, 0.003, 1.0, work=2e6, cpu=0.5), run(lucky, 50, 0.05, 10.0, work=2e7, cpu=5.0)]
         for p in runs:
             p["meta"] = {"t_end": "2", "mu": "0.05"}
-        text = "\n".join(accuracy_cost.section("equilibrium_rod", runs, "eq", tmp))
+        text = "\n".join(accuracy_cost.case_section("equilibrium_rod", runs, "eq", tmp))
         every, converging = text.split("Converging configurations only:")
         self.assertIn("| 1% | csf cubic hdx 1, 25 across | 0.30% | 0.5 |", every)           # the lucky run, every run
         self.assertIn("| 1% | csf wendland_c2 hdx 1.5, 50 across | 0.40% | 10.0 |", converging)  # the converging one
@@ -179,7 +181,7 @@ class AccuracyCostSection(unittest.TestCase):
         self.assertIn("1 of 2 configurations converge: csf wendland_c2 hdx 1.5; in 1 the error grows", text)
         self.assertIn("t_end = 2, μ = 0.05", text)
         self.assertTrue((tmp / "eq.png").exists() and (tmp / "eq.csv").exists())
-        none = accuracy_cost.section("equilibrium_rod", runs[:1], "one", tmp)
+        none = accuracy_cost.case_section("equilibrium_rod", runs[:1], "one", tmp)
         self.assertIn("| 1% | none reaches it | | | | | |", none)
 
 
@@ -316,11 +318,12 @@ class Provenance(unittest.TestCase):
 
 
 class CapillaryWaveSection(unittest.TestCase):
-    """capillary_wave_report.section on made-up summaries: the observed order between resolutions, runs to
+    """The capillary-wave section's summary on made-up summaries: the observed order between resolutions, runs to
     different end times kept apart, and a plain sentence when a model's error does not fall."""
 
     def test_orders_and_a_model_that_does_not_converge(self):
-        import capillary_wave_report
+        capillary_wave = cases.load_section("capillary_wave")
+
         def row(model, n, rms, t_end=1.0):
             return ({"label": f"capillary_wave_{model}_quintic_hdx1.5_n{n}", "model": model, "resolution": str(n),
                      "t_end": str(t_end), "status": "ok", "rms_error": str(rms), "amplitude_t0_error": "1e-4",
@@ -329,12 +332,46 @@ class CapillaryWaveSection(unittest.TestCase):
         runs = {(r[0]["label"], float(r[0]["t_end"])): r for r in
                 [row("csf", 32, 0.16), row("csf", 64, 0.04), row("stress", 32, 0.5), row("stress", 64, 0.8),
                  row("csf", 32, 0.2, t_end=2.0)]}
-        md, _ = capillary_wave_report.section(runs)
+        md, _ = capillary_wave.summary(runs)
         text = "\n".join(md)
         self.assertIn("| csf | 1 | 64 | 0.0400 | 2.00 |", text)  # log2(0.16 / 0.04)
         self.assertIn("csf (to t = 1): rms error 0.1600, 0.0400 at 32, 64 per wavelength, converging (orders 2.00)", text)
         self.assertIn("stress (to t = 1): rms error 0.5000, 0.8000 at 32, 64 per wavelength: does NOT converge", text)
         self.assertIn("csf (to t = 2): rms error 0.2000 at 32 per wavelength only", text)
+
+
+class CaseRegistry(unittest.TestCase):
+    """verification/cases: every case folder registered and whole, study names unique, inputs present, every
+    section with the one signature."""
+
+    def test_every_case_folder_is_registered_and_whole(self):
+        folders = {p.parent.name for p in cases.CASES_DIR.glob("*/case.json")}
+        registered = [c.name for c in cases.registered()]
+        self.assertEqual(sorted(registered), sorted(folders))
+        self.assertEqual(len(registered), len(set(registered)))
+        for case in cases.registered():
+            self.assertTrue((case.folder / "README.md").exists(), case.name)
+            self.assertTrue(case.studies, case.name)
+
+    def test_studies_are_unique_and_their_inputs_exist(self):
+        names = [s.name for c in cases.registered() for s in c.studies]
+        self.assertEqual(len(names), len(set(names)))
+        for study in (s for c in cases.registered() for s in c.studies):
+            for path in study.inputs:
+                self.assertTrue(pathlib.Path(path).exists(), f"{study.name}: {path}")
+            self.assertIn("{dir}", " ".join(study.args), study.name)
+
+    def test_every_section_has_the_one_signature(self):
+        import inspect
+        for case in (c for c in cases.registered() if c.in_report):
+            self.assertEqual(list(inspect.signature(case.section.section).parameters), ["out", "folders"], case.name)
+
+    def test_a_grid_expands_to_its_products(self):
+        accuracy = cases.case("accuracy_cost")
+        rod = [s for s in accuracy.studies if s.record == "accuracy_cost_equilibrium_rod"]
+        self.assertEqual(len(rod), 3 * 4 * 2 * 2)  # models x kernels x hdx x resolutions
+        self.assertEqual(sum(s.quick_args is not None for s in rod), 2)
+        self.assertIn("accuracy_cost_equilibrium_rod/csf_cubic_hdx1.5_n25", [s.name for s in rod])
 
 
 if __name__ == "__main__":

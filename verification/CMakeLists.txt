@@ -11,11 +11,14 @@ set(SPHST_SANITIZE_UNIT_TESTS test_kernels test_neighbours test_scene test_setup
                               test_output test_walls)
 add_custom_target(sphst_sanitize_subset)
 
-file(GLOB SPHST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-foreach(source ${SPHST_TEST_SOURCES})
+# sphst_unit_test(SOURCE [LIBRARIES...]): the GoogleTest executable named after SOURCE (test_NAME.cpp),
+# linked to the core and LIBRARIES, its tests registered one by one (label "unit"; "unit;sanitize"
+# for those in SPHST_SANITIZE_UNIT_TESTS). Used here and by the cases' folders (cases/).
+function(sphst_unit_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE sphst_core GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE sphst_core GTest::gtest_main ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/verification)
   target_compile_definitions(${name} PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One OpenMP thread per test process: ctest runs tests in parallel, and oversubscribed
   # OpenMP barriers make a loaded machine crawl (tests that need threads set them themselves).
@@ -28,6 +31,10 @@ foreach(source ${SPHST_TEST_SOURCES})
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
     add_dependencies(sphst_sanitize_subset ${name})
   endif()
+endfunction()
+file(GLOB SPHST_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${SPHST_TEST_SOURCES})
+  sphst_unit_test(${source})
 endforeach()
 
 # The provenance.json every study program writes beside its tables (reports/SCHEMA.md), and the
@@ -40,38 +47,23 @@ foreach(precision IN LISTS SPHST_PRECISIONS)
   target_include_directories(sphst_study_record${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study_record)
 endforeach()
 
-# A library of verification cases (the ctest gates and the study programs share it): its folder's
-# headers and the shared verification header case_scene.hpp public, the source
-# path private. sphst_case_library(TARGET FOLDER [SUFFIX _f32] SOURCES...): SUFFIX links the
-# core of that precision.
-function(sphst_case_library target folder)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SUFFIX" "")
+# A case's library (its gate tests and study program share it), in the case's folder:
+# sphst_case_library(TARGET [SUFFIX _f32] SOURCES...): the folder's headers and the shared
+# verification headers (case_scene.hpp) public, the source path private; SUFFIX links the core of
+# that precision.
+function(sphst_case_library target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SUFFIX" "")
   add_library(${target} STATIC ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${target} PUBLIC sphst_core${arg_SUFFIX} sphst_study_record${arg_SUFFIX})
-  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/verification)
   target_compile_definitions(${target} PRIVATE SPHST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endfunction()
-
-# A case's study program: the executable `name` built from `source` on the case library, and its
-# study test study.`test` (label "study", not run by CI) writing build/studies/`test`.
-function(sphst_study_program name library source test)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${library})
-  add_test(NAME study.${test} COMMAND ${name} ${PROJECT_BINARY_DIR}/studies/${test})
-  set_tests_properties(study.${test} PROPERTIES LABELS study)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/end_to_end.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/studies/studies.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/flow_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/geometry_end_to_end.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/surface_tension_cases.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/morris_cases.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/capillary_wave.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/three_phase.cmake)
-add_subdirectory(stability)
+# The verification cases, one folder each (cases/README.md), registered in cases/cases.txt.
+add_subdirectory(cases)
 add_subdirectory(fuzz)
 
 # The analytic reference solutions (reference/*.py) against their own checks.

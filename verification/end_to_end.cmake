@@ -1,6 +1,6 @@
 # End-to-end runs of the sphst program (label "e2e").
 set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-set(FLAT_SCENE ${PROJECT_SOURCE_DIR}/scenes/static_flat_interface.toml)
+set(FLAT_SCENE ${PROJECT_SOURCE_DIR}/verification/cases/static_interface/static_flat_interface.toml)
 
 add_executable(check_run_output end_to_end/check_run_output.cpp)
 target_link_libraries(check_run_output PRIVATE sphst_core)
@@ -19,7 +19,7 @@ sphst_run_e2e(flat_interface ${FLAT_SCENE} "" --set time.t_end=0.02 --set output
 sphst_run_e2e(flat_interface_short ${FLAT_SCENE} "" --set time.t_end=0.005 --set output.every=10)
 set_tests_properties(e2e.flat_interface_short.run e2e.flat_interface_short.output PROPERTIES LABELS "e2e;sanitize")
 # Every [output] field on the singularity-free rod (p* too), short.
-sphst_run_e2e(rod_output_fields ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml ""
+sphst_run_e2e(rod_output_fields ${PROJECT_SOURCE_DIR}/verification/cases/morris/equilibrium_rod.toml ""
               --set discretization.dx=0.04 --set time.t_end=0.01 --set output.every=5
               "--set=physics.surface_tension={model='singularity_free', sigma=1.0}"
               "--set=output.fields=['color_smoothed','normal','curvature','reliable','volume','p_star','surface_tension_acceleration','acceleration']")
@@ -37,7 +37,7 @@ endif()
 # The remedy scene of the static-interface study runs (CSF: momentum not conserved by
 # construction, so only the run itself; its KE is gated by test_static_interface_gate).
 add_test(NAME e2e.static_interface_csf_mu001.run
-         COMMAND sphst run ${PROJECT_SOURCE_DIR}/scenes/static_flat_interface_csf_mu001.toml --out
+         COMMAND sphst run ${PROJECT_SOURCE_DIR}/verification/cases/static_interface/static_flat_interface_csf_mu001.toml --out
                  ${E2E_DIR}/static_interface_csf_mu001 --overwrite --threads 2 --set time.t_end=0.01)
 set_tests_properties(e2e.static_interface_csf_mu001.run PROPERTIES LABELS e2e)
 sphst_run_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml "")
@@ -131,7 +131,7 @@ set_tests_properties(package.consumer PROPERTIES LABELS e2e TIMEOUT 600)
 # `sphst analyse` on a run of the equilibrium rod gives the drop study's numbers for the same run.
 add_test(NAME e2e.analyse_matches_study
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/analyse_matches_study.py $<TARGET_FILE:sphst>
-                 $<TARGET_FILE:morris_study> ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml ${E2E_DIR}/analyse)
+                 $<TARGET_FILE:morris_study> ${PROJECT_SOURCE_DIR}/verification/cases/morris/equilibrium_rod.toml ${E2E_DIR}/analyse)
 set_tests_properties(e2e.analyse_matches_study PROPERTIES LABELS e2e)
 sphst_expect_usage_error(analyse_missing_folder "dir: Directory does not exist" analyse %OUT%/none)
 add_test(NAME e2e.usage.help_lists_exit_codes COMMAND sphst run --help)
@@ -146,7 +146,7 @@ function(sphst_thread_identity name scene)
   set_tests_properties(e2e.threads_identical.${name} PROPERTIES LABELS e2e)
 endfunction()
 foreach(model csf stress singularity_free)
-  sphst_thread_identity(rod_${model} ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml
+  sphst_thread_identity(rod_${model} ${PROJECT_SOURCE_DIR}/verification/cases/morris/equilibrium_rod.toml
                         --set time.t_end=0.02 --set output.every=20
                         --set "physics.surface_tension={model=\"${model}\", sigma=1.0}")
 endforeach()

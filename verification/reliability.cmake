@@ -1,7 +1,7 @@
 # End-to-end reliability of the sphst program (issue: reliability; label "e2e"), driven by
 # end_to_end/reliability.py: restart identity, interrupt, determinism, failing output, refusals.
 set(RELIABILITY_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/reliability.py)
-set(ROD_SCENE ${PROJECT_SOURCE_DIR}/scenes/morris/equilibrium_rod.toml)
+set(ROD_SCENE ${PROJECT_SOURCE_DIR}/verification/cases/morris/equilibrium_rod.toml)
 set(SPHERE_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml)
 
 # sphst_reliability(NAME COMMAND SCENE [script arguments ...])
@@ -28,11 +28,11 @@ sphst_reliability(rod_pec_continuity restart ${ROD_SCENE} --set time.t_end=0.03 
                   --set time.integrator=\"pec\" --set physics.density=\"continuity\")
 # Walls and gravity: the wall particles are part of the saved state (their once-sorted order,
 # extrapolated pressure and mass), so the restart of the hydrostatic column is bitwise too.
-sphst_reliability(hydrostatic_column restart ${PROJECT_SOURCE_DIR}/scenes/walls/hydrostatic_column.toml
+sphst_reliability(hydrostatic_column restart ${PROJECT_SOURCE_DIR}/verification/cases/hydrostatic/hydrostatic_column.toml
                   --set time.t_end=0.06 --set output.every=20)
 # Three phases: the per-phase geometries are saved with the rates (rates.phase_interface.K.*), and
 # the singularity-free p* sums over the phases.
-sphst_reliability(neumann_lens_singularity_free restart ${PROJECT_SOURCE_DIR}/scenes/three_phase/neumann_lens.toml
+sphst_reliability(neumann_lens_singularity_free restart ${PROJECT_SOURCE_DIR}/verification/cases/three_phase/neumann_lens.toml
                   --set time.t_end=0.02 --set output.every=20 --set physics.surface_tension.model=\"singularity_free\")
 
 # A signal's checkpoint falls at a step the uninterrupted run writes none: the restart rebuilds

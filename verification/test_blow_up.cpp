@@ -27,7 +27,7 @@ class BlowUp : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   SceneDocument flat_interface(const std::vector<std::string>& overrides) {
-    SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "scenes/static_flat_interface.toml");
+    SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/static_interface/static_flat_interface.toml");
     for (const auto& o : overrides) doc.apply_override(o);
     return doc;
   }

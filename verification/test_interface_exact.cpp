@@ -16,8 +16,8 @@
 #include "interface/geometry_stages.hpp"
 #include "interface_test_support.hpp"
 #include "kernels/kernel.hpp"
-#include "studies/exact_interfaces.hpp"
-#include "studies/particle_arrangements.hpp"
+#include "exact_interfaces.hpp"
+#include "particle_arrangements.hpp"
 
 namespace sphst {
 namespace {

@@ -164,7 +164,7 @@ TEST(Walls, NeighbourListWithWallsMatchesBruteForce) {
   EXPECT_GT(wall_pairs, 0);
 }
 
-// The hydrostatic column (scenes/walls/hydrostatic_column.toml, shortened to t = 1, about 7
+// The hydrostatic column (verification/cases/hydrostatic/hydrostatic_column.toml, shortened to t = 1, about 7
 // acoustic crossings H / c) keeps its state:
 // (1) no flow: max |v| stays below 1e-3 sqrt(g H). The runs of the scene give 3e-4 to 5e-4 over
 // t = 5: a standing acoustic ripple. Without the wall condition's g . r term the wall pressure

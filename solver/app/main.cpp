@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("sphst ") + sphst::build_info::version + " (commit " +
                                         sphst::build_info::git_commit + ", " + sphst::build_info::build_type + ")");
-  const std::string footer = std::string("Example: sphst run scenes/static_flat_interface.toml --out out/flat "
+  const std::string footer = std::string("Example: sphst run verification/cases/static_interface/static_flat_interface.toml --out out/flat "
                                          "--set time.t_end=0.1\n") + cli::exit_codes + "\n";
   app.footer(footer);
 

@@ -10,7 +10,7 @@
 namespace sphst {
 namespace {
 
-// The base scenes, small versions of the verification cases (scenes/): each case below is one of
+// The base scenes, small versions of the verification cases (verification/cases/): each case below is one of
 // them with overrides.
 constexpr std::string_view rod_2d = R"(dim = 2
 [domain]

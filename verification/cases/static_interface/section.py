@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""Tables, conclusions and figures of the static-interface KE study (docs/formulation.md §6.1).
+
+Reads static_interface_summary.csv / static_interface_series.csv of each study folder written
+by `static_interface_study` (the series may be gzipped) and gives the section (one row per configuration:
+mean and range over seeds; the seed report's three conclusions checked) with its figures
+OUT/static_interface_ke.png (log10 mean KE per particle against time, seed 1) and
+OUT/static_interface_energy.png (the energy budget of the quintic hdx 1.5 runs, inviscid and mu = 0.01, seed 1:
+kinetic, compressional and surface energy and their sum, relative to the start).
+"""
+import csv
+import pathlib
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from figures import display_name  # noqa: E402
+
+from study_io import open_table, read_rows  # noqa: E402
+
+MODELS = ("csf", "stress", "singularity_free")
+
+
+def configuration(row):
+    mu = float(row.get("mu", 0) or 0)
+    shifting = float(row.get("shifting", 0) or 0)
+    stages = f"{float(row['hdx']):.1f}/{float(row['hdx_normal']):.1f}/{float(row['hdx_curvature']):.1f}"
+    return (row["kernel"], stages, row["model"], mu, shifting)
+
+
+def spread(values, fmt):
+    lo, hi, mean = min(values), max(values), sum(values) / len(values)
+    return f"{mean:{fmt}} [{lo:{fmt}}, {hi:{fmt}}]" if len(values) > 1 else f"{mean:{fmt}}"
+
+
+def read(dirs):
+    groups, series, peak_speed = defaultdict(list), defaultdict(list), defaultdict(float)
+    budget = defaultdict(list)
+    for d in dirs:
+        d = pathlib.Path(d)
+        summary = read_rows(d / "static_interface_summary.csv")
+        for row in summary:
+            groups[configuration(row)].append(row)
+        labels = {row["label"]: configuration(row) for row in summary}
+        seeds = {row["label"]: row["seed"] for row in summary}
+        for row in csv.DictReader(open_table(d / "static_interface_series.csv")):
+            peak_speed[row["label"]] = max(peak_speed[row["label"]], float(row["max_speed_over_capillary"]))
+            if seeds.get(row["label"]) == "1":
+                series[labels[row["label"]]].append((float(row["t"]), float(row["log10_mean_ke"])))
+                budget[labels[row["label"]]].append(
+                    tuple(float(row[k]) for k in ("t", "kinetic", "compressional", "surface")))
+    for rows in groups.values():
+        for r in rows:
+            r["peak_speed_over_capillary"] = peak_speed[r["label"]]
+    return groups, series, budget
+
+
+def describe(key):
+    text = f"{key[0]} {key[1]} {key[2]}"
+    return text + (f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "")
+
+
+def survival(rows):
+    return [float(r["t_final"]) if r["status"] == "blown_up" else float("inf") for r in rows]
+
+
+def compare(groups, better, worse, what):
+    """Pairs of configurations differing only as (better, worse) say; survival time to blow-up (or
+    the final KE growth if neither blows up) by seed; 'beyond spread' when every seed of one beats
+    every seed of the other. Returns (pairs where it holds, pairs, markdown lines)."""
+    lines, wins, clear = [], 0, 0
+    for key, rows in sorted(groups.items()):
+        other = worse(key)
+        if other is None or other not in groups or not better(key):
+            continue
+        a, b = rows, groups[other]
+        sa, sb = survival(a), survival(b)
+        if all(x == float("inf") for x in sa + sb):
+            ga = [float(r["log10_ke_growth"]) for r in a]
+            gb = [float(r["log10_ke_growth"]) for r in b]
+            win = sum(ga) / len(ga) < sum(gb) / len(gb)
+            beyond = max(ga) < min(gb) if win else max(gb) < min(ga)
+            detail = f"final dlog10 KE {spread(ga, '+.2f')} vs {spread(gb, '+.2f')}"
+        else:
+            mean = lambda v: sum(v) / len(v)
+            win = mean(sa) > mean(sb)
+            beyond = min(sa) > max(sb) if win else min(sb) > max(sa)
+            fmt = lambda v: "stable" if v == float("inf") else f"{v:.3f}"
+            detail = (f"blow-up t {fmt(mean(sa))} [{fmt(min(sa))}, {fmt(max(sa))}] vs "
+                      f"{fmt(mean(sb))} [{fmt(min(sb))}, {fmt(max(sb))}]")
+        wins += win
+        clear += win and beyond
+        lines.append(f"| {describe(key)} vs {other[0]} {other[1]} | {detail} | "
+                     f"{'yes' if win else 'no'}{' (beyond seed spread)' if beyond else ''} |")
+    summary = f"**{what}**: holds in {wins} of {len(lines)} pairs ({clear} beyond the seed spread)."
+    table = ["", "| configuration vs | measured (mean [min, max] over seeds) | holds |", "|---|---|---|"] + lines if lines else []
+    return wins, len(lines), [summary] + table + [""]
+
+
+def section(out, folders):
+    """The section from the study folders (reports/cases.py: the one signature of every case's section)."""
+    groups, series, budget = read(folders)
+    md = ["## Static flat interface, KE study (docs/formulation.md §6.1)", "",
+          "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A), "
+          "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "
+          "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "
+          "interface (max over the run). vmax/vcap: max speed over the capillary speed "
+          "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it).", "",
+          "| kernel | hdx (all/normal/curv.) | model | mu | A | seeds | blown up | end t | final dlog10 KE | "
+          "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for key, rows in sorted(groups.items()):
+        f = lambda name: [float(r[name]) for r in rows]
+        md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {len(rows)} | "
+                  f"{sum(r['status'] == 'blown_up' for r in rows)} | {spread(f('t_final'), '.3f')} | "
+                  f"{spread(f('log10_ke_growth'), '+.2f')} | {spread(f('max_log10_ke_growth'), '+.2f')} | "
+                  f"{spread(f('log10_ke_growth_at_gate'), '+.2f') if 'log10_ke_growth_at_gate' in rows[0] else '-'} | "
+                  f"{spread(f('max_crossed'), '.0f')} | {spread(f('peak_speed_over_capillary'), '.3f')} | "
+                  f"{spread(f('final_thickness'), '.4f')} |")
+    md.append("")
+    md.append("### The seed report's conclusions")
+    md.append("")
+    kernel_pair = lambda key: (("cubic",) + key[1:]) if key[0] == "quintic" else None
+    md += compare(groups, lambda k: k[0] == "quintic", kernel_pair, "Quintic more stable than cubic")[2]
+    hdx_pair = lambda key: (key[0], "1.0/1.0/1.0") + key[2:] if key[1] == "1.5/1.5/1.5" else None
+    md += compare(groups, lambda k: k[1] == "1.5/1.5/1.5", hdx_pair, "hdx 1.5 more stable than hdx 1.0")[2]
+    curv_pair = lambda key: (key[0], "1.0/1.0/1.0") + key[2:] if key[1] == "1.0/1.0/1.5" else None
+    md += compare(groups, lambda k: k[1] == "1.0/1.0/1.5", curv_pair,
+                  "Larger curvature h best: (b) curvature stage at 1.5 vs all at 1.0")[2]
+    curv_vs_normal = lambda key: (key[0], "1.0/1.5/1.0") + key[2:] if key[1] == "1.0/1.0/1.5" else None
+    md += compare(groups, lambda k: k[1] == "1.0/1.0/1.5", curv_vs_normal,
+                  "Larger curvature h best: (b) curvature stage at 1.5 vs (a) normal stage at 1.5")[2]
+    code_pair = lambda key: (key[0], "1.5/1.0/1.0") + key[2:] if key[1] == "1.5/1.5/1.5" else None
+    md += compare(groups, lambda k: k[1] == "1.5/1.5/1.5", code_pair,
+                  "Larger stage h best: all at 1.5 vs (c) the report's code (normal, curvature at 1.0)")[2]
+
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5), sharey=True, sharex=True)
+    for row, (title, wanted) in enumerate((("inviscid (the report's scheme)", lambda k: not k[3] and not k[4]),
+                                           ("with a remedy (mu: Morris viscosity, A: shifting)", lambda k: k[3] or k[4]))):
+        for ax, model in zip(axes[row], MODELS):
+            for key, points in sorted(series.items()):
+                if key[2] != model or key[1] not in ("1.5/1.5/1.5", "1.0/1.0/1.0") or not wanted(key):
+                    continue
+                t, ke = zip(*points)
+                style = "-" if key[1] == "1.5/1.5/1.5" else "--"
+                extra = (f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "")
+                ax.plot(t, [k - ke[0] for k in ke], style, label=f"{display_name(key[0])} hdx {key[1][:3]}{extra}")
+            ax.set_title(f"{display_name(model)}, {title}", fontsize=9)
+            ax.grid(alpha=0.3)
+            if ax.lines:
+                ax.legend(fontsize=6, ncol=2)
+        axes[row][0].set_ylabel("log10 KE(t) - log10 KE(0) (seed 1)")
+    for ax in axes[1]:
+        ax.set_xlabel("t")
+    fig.tight_layout()
+    fig.savefig(out / "static_interface_ke.png", dpi=120)
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), sharey=True)
+    for ax, model in zip(axes, MODELS):
+        for key, points in sorted(budget.items()):
+            if key[:3] != ("quintic", "1.5/1.5/1.5", model) or key[4] or key[3] not in (0, 0.01):
+                continue
+            t, kinetic, compressional, surface = zip(*points)
+            total = [k + c + s for k, c, s in zip(kinetic, compressional, surface)]
+            label = f"mu {key[3]:g}" if key[3] else "inviscid"
+            style = "--" if key[3] else "-"
+            for values, name, color in ((kinetic, "kinetic", "C0"), (compressional, "compressional", "C1"),
+                                        ([s - surface[0] for s in surface], "surface - surface(0)", "C2"),
+                                        ([e - total[0] for e in total], "total - total(0)", "k")):
+                ax.plot(t, [v / kinetic[0] for v in values], style, color=color, label=f"{name}, {label}")
+        ax.set_title(f"{display_name(model)}, quintic hdx 1.5, seed 1", fontsize=9)
+        ax.set_yscale("symlog", linthresh=1e-2)
+        ax.set_xlabel("t")
+        ax.grid(alpha=0.3)
+        if ax.lines:
+            ax.legend(fontsize=6)
+    axes[0].set_ylabel("energy / initial kinetic energy")
+    fig.tight_layout()
+    fig.savefig(out / "static_interface_energy.png", dpi=120)
+    md += ["", "![KE](static_interface_ke.png)", "", "![energy](static_interface_energy.png)", ""]
+    return "\n".join(md)
+
