@@ -5,6 +5,7 @@ except the published ones, each with its source).
 """
 import cases
 from morris_runs import summary_rows
+from report_layout import table_head
 
 static = cases.load_section("static_interface")  # its table readers
 
@@ -113,6 +114,6 @@ def claims_section(static_dirs, morris_dirs):
         rows += resolution_claims(summary_rows(morris_dirs))
     lines = ["Each verdict is computed from the results listed under Provenance. No numbers from Morris (2000) "
              "itself are available to this project (docs/formulation.md §7): his conclusions enter only as the seed "
-             "report states them.", "", "| claim (source) | what we measured | verdict |", "|---|---|---|"]
+             "report states them.", "", *table_head("| claim (source) | what we measured | verdict |")]
     lines += [f"| {c} | {m} | **{v}** |" for c, m, v in rows]
     return lines

@@ -7,12 +7,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def finish(fig, path, axes=(), dpi=120, legend_size=8):
+def finish(fig, path, axes=(), dpi=120, legend_size=8, layout_rect=None, **save):
+    """A grid and a legend on each of `axes`, the tight layout (within layout_rect), the PNG (savefig's `save`
+    options), the figure closed."""
     for ax in axes:
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=legend_size)
-    fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
+    fig.tight_layout(**({"rect": layout_rect} if layout_rect else {}))
+    fig.savefig(path, dpi=dpi, **save)
     plt.close(fig)
 
 

@@ -14,6 +14,7 @@ import sys
 
 from estimators import batch_mean
 from study_io import read_record, read_rows
+from report_layout import table_head
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 STUDY = ROOT / "reports" / "results" / "morris" / "equilibrium_rod"
@@ -26,7 +27,7 @@ def table():
     for row in read_rows(STUDY / "equilibrium_rod_series.csv"):
         series.setdefault(row["label"], []).append((float(row["t"]), float(row["pressure_jump"])))
     runs = [r for r in read_rows(STUDY / "equilibrium_rod_summary.csv") if r["kernel"] == "quintic" and r["hdx"] == "1.5"]
-    lines = ["| model | across | Δp | error vs σ/R = 4 (± standard error) | capillary number |", "|---|---|---|---|---|"]
+    lines = table_head("| model | across | Δp | error vs σ/R = 4 (± standard error) | capillary number |")
     for model in NAMES:
         for run in sorted((r for r in runs if r["model"] == model), key=lambda r: int(r["particles_across"])):
             t_end = float(run["t_final"])

@@ -44,7 +44,7 @@ import time
 import cases
 import claims
 import precision_study
-from report_layout import demote_to, move_long_tables, with_contents
+from report_layout import demote_to, move_long_tables, table_head, with_contents
 from study_io import current_fingerprint, read_record, read_rows, record_fingerprint, table_path
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
@@ -166,7 +166,7 @@ def freshness(records, fingerprint):
 
 def provenance_table(used, fingerprint):
     """One row per result; the results of a group (the runs of one accuracy-cost study) in one row."""
-    lines = ["| study | results | status | physics fingerprint | commit | wall s | command |", "|---|---|---|---|---|---|---|"]
+    lines = table_head("| study | results | status | physics fingerprint | commit | wall s | command |")
     rows = {}
     for name, (how, directory, group) in used.items():
         rows.setdefault((group or name, how), []).append(directory)

@@ -3,11 +3,7 @@ currents, square relaxation, oscillation histories with the viscous reference.
 """
 import math
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from figures import display_name  # noqa: E402
+from figures import display_name, finish, plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from morris_runs import INVISCID_MU_LIMIT, MODELS, NOT_AVAILABLE, by_model  # noqa: E402
@@ -35,9 +31,7 @@ def plot_rod_jump(runs, path, title="Equilibrium rod"):
     for ax in (left, right):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, dpi=120)
 
 
 def add_reference_slopes(ax, runs):
@@ -62,9 +56,7 @@ def plot_parasitic(runs, path, title="Equilibrium rod"):
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("max abs(v) over the particles")
     fig.suptitle(f"{title}: parasitic currents")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, dpi=120)
 
 
 def add_capillary_axis(ax, runs):
@@ -93,9 +85,7 @@ def plot_square(runs, path):
         ax.set_xlabel("t")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, dpi=120)
 
 
 def plot_oscillation(runs, path, title="Oscillating rod"):
@@ -122,9 +112,7 @@ def plot_oscillation(runs, path, title="Oscillating rod"):
     for ax in axes[-1]:
         ax.set_xlabel("t")
     fig.suptitle(f"{title} (dotted: multiples of T0/2 = {t0 / 2:.4g}, the inviscid zero crossings of D)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    finish(fig, path, dpi=120)
 
 
 def normalised_deformation(run):

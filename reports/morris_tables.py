@@ -10,11 +10,7 @@ from morris_numbers import (difference_order, difference_text, expected_jump, fm
                             laplace_label,
                             jump_error, jump_text, observed_order, percent, period_error, viscous_reference)
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
-
-
-def table(header, rows):
-    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)] + \
-           ["| " + " | ".join(map(str, row)) + " |" for row in rows] + [""]
+from report_layout import table
 
 
 def rod_rows(runs):

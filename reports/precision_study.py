@@ -31,6 +31,7 @@ import subprocess
 import numpy as np
 
 from study_io import read_record, read_rows
+from report_layout import table_head
 
 SOURCE = pathlib.Path(__file__).resolve().parents[1]
 ROD = SOURCE / "verification/cases/morris/equilibrium_rod.toml"
@@ -152,9 +153,8 @@ def section(results, speeds, n):
              "the error of the mean jump over 1 ≤ t ≤ 2 against σ/R, and the difference of the two errors. KE: the largest "
              "difference of the kinetic-energy histories over the run, relative to the largest KE. Wall seconds of the "
              "whole morris_study run (one thread, the runs one after the other on a shared machine).", "",
-             "| kernel | curvature RMS double | float | max κ difference | Δp error double | float | Δp difference | "
-             "KE at t = 2 double | float | max KE difference | steps equal | wall s double | float |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             *table_head("| kernel | curvature RMS double | float | max κ difference | Δp error double | float | Δp difference | "
+                         "KE at t = 2 double | float | max KE difference | steps equal | wall s double | float |")]
     for e in results:
         d, f = e["double"], e["float"]
         lines.append(f"| {e['kernel']} | {d['curvature_rms']:.3e} | {f['curvature_rms']:.3e} | {e['kappa_difference_max']:.2e} | "
@@ -164,7 +164,7 @@ def section(results, speeds, n):
     if speeds:
         lines += ["", "Speed of the 5000-particle static interface step (BM_TargetStep, CSF, fixed dt 1.649e-4), "
                   "particle-steps per second (median of five repetitions), measured one after the other in one run:", "",
-                  "| kernel | threads | double | float | float / double |", "|---|---|---|---|---|"]
+                  *table_head("| kernel | threads | double | float | float / double |")]
         for kernel in sorted({k for _, k, _ in speeds}):
             for threads in sorted({t for _, _, t in speeds}):
                 d, f = speeds[("double", kernel, threads)], speeds[("float", kernel, threads)]

@@ -7,6 +7,18 @@ LONG_TABLE_ROWS = 40  # a table with more data rows than this moves to a CSV fil
 KEPT_ROWS = 8         # the rows it keeps in the report
 
 
+def table_head(header):
+    """A markdown table's first two lines (the header and the separator) from its column names (a list) or its
+    header line ("| a | b |")."""
+    names = [c.strip() for c in header.strip().strip("|").split("|")] if isinstance(header, str) else list(header)
+    return ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
+
+
+def table(header, rows):
+    """A markdown table (and a blank line after it) of the rows' values under the column names."""
+    return table_head(header) + ["| " + " | ".join(map(str, row)) + " |" for row in rows] + [""]
+
+
 def slug(title, taken):
     """A lower-case anchor of letters, digits and hyphens, unique among `taken` (which it joins)."""
     base = re.sub(r"[^a-z0-9]+", "-", title.lower()).strip("-") or "section"

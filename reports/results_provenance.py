@@ -31,6 +31,7 @@ from collections import defaultdict
 from pathlib import Path
 
 from study_io import current_fingerprint, record_fingerprint
+from report_layout import table_head
 
 ROOT = Path(__file__).resolve().parent.parent
 COMMIT_KEYS = ("git_commit", "sphst_git_commit", "commit")
@@ -141,9 +142,8 @@ def table(results, current=None):
              + (f" \"stale\": a study result whose recorded physics fingerprint is not {current}, the one of the "
                 "build this table was made with (or that records none: made before fingerprints); \"-\": not a "
                 "study result (speed, precision measurements)." if current else ""), "",
-             "| result | commit | dirty | solver/ files changed since | verification/ files changed since |"
-             + (" physics fingerprint |" if current else ""),
-             "|---|---|---|---|---|" + ("---|" if current else "")]
+             *table_head(["result", "commit", "dirty", "solver/ files changed since", "verification/ files changed since"]
+                         + (["physics fingerprint"] if current else []))]
     for folder in sorted(commits):
         for commit in sorted(commits[folder]):
             clean = commit.removesuffix("-dirty")

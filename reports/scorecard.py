@@ -38,6 +38,7 @@ from study_io import read_rows, table_path
 
 sys.path.insert(0, str(make_report.SOURCE / "reference"))
 import viscous_rod  # noqa: E402
+from report_layout import table_head  # noqa: E402
 
 CASES = cases.CASES_DIR
 BUILT_IN = ("csf", "stress", "singularity_free")
@@ -152,7 +153,7 @@ def main():
         static = static_rows(stored.get("static_interface", []))
         columns += [(f"{model} (stored)", scores(model, morris, static, False)) for model in BUILT_IN]
     metrics = list(columns[0][1])
-    lines = ["| metric | " + " | ".join(name for name, _ in columns) + " |", "|---|" + "---|" * len(columns)]
+    lines = table_head(["metric"] + [name for name, _ in columns])
     lines += [f"| {m} | " + " | ".join(formatted(m, c[m]) for _, c in columns) + " |" for m in metrics]
     note = (f"Errors are (ours - reference) / reference; the oscillation reference is the viscous mode-2 period "
             f"{T_VISCOUS:.4f} (mu = {OSCILLATION_MU}). Costs are from one OpenMP thread per run on the machine "

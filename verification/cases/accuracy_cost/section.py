@@ -40,17 +40,13 @@ import pathlib
 import threading
 from dataclasses import dataclass
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from figures import display_name  # noqa: E402
+from figures import display_name, finish, plt  # noqa: E402
 
 import cases  # noqa: E402
 import make_report  # noqa: E402
 from morris_numbers import damped_fit, viscous_reference  # noqa: E402
 from morris_runs import read_runs  # noqa: E402
-from report_layout import demote  # noqa: E402
+from report_layout import demote, table_head  # noqa: E402
 from study_io import read_record, read_rows  # noqa: E402
 
 COST_TABLE = "geometry_cost.csv"  # the circle study's table (geometry_convergence --subset cost)
@@ -243,8 +239,7 @@ def case_section(case, runs, stem, out):
     mark_convergence(runs)
     ok = [p for p in runs if p["status"] == "ok" and finite(p)]
     work, time = c.work, time_key(ok)
-    header = [f"| target error | cheapest in {TIME_LABELS[time]} | error | {TIME_SHORT[time]} s | cheapest in {work} | error | {work} |",
-              "|---|---|---|---|---|---|---|"]
+    header = [*table_head(f"| target error | cheapest in {TIME_LABELS[time]} | error | {TIME_SHORT[time]} s | cheapest in {work} | error | {work} |")]
     what = c.what.format(t_end=joined(runs, "t_end"), mu=joined(runs, "mu"))
     lines = [f"## Accuracy against cost: {c.title}", "", f"{what} against the cost of the "
              + ("run. " if STUDY_OF[case] != "circle" else "evaluation (the normal and curvature stages on one thread, "
@@ -279,9 +274,9 @@ def case_section(case, runs, stem, out):
         ["", "Converging configurations only:", ""] + header + target_rows([p for p in ok if p["converging"]], case, time)
     cpu = any(p["cpu"] is not None for p in runs)
     notes = any(p["note"] for p in runs)
-    lines += ["", f"| configuration | error | wall s | {work} |" + (" CPU s |" if cpu else "")
-              + f" status | error falls with resolution | on the {TIME_SHORT[time]}-time Pareto front |" + (" notes |" if notes else ""),
-              "|---|---|---|---|---|---|---|" + ("---|" if cpu else "") + ("---|" if notes else "")]
+    lines += [""] + table_head(["configuration", "error", "wall s", work] + (["CPU s"] if cpu else [])
+                               + ["status", "error falls with resolution", f"on the {TIME_SHORT[time]}-time Pareto front"]
+                               + (["notes"] if notes else []))
     front = {describe(p, case) for p in pareto(ok, time)}
     shown = sorted(runs, key=lambda p: (p["error"] if finite(p) else 9, p["wall"]))
     write_csv(shown, case, front, out / f"{stem}.csv")
@@ -348,9 +343,7 @@ def plot(case, ok, time, path):
     axes[1].legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
     fig.suptitle(f"{c.title[0].upper() + c.title[1:]}: error against cost (filled: the configuration's error falls at "
                  "every refinement; hollow: it does not; circled: the Pareto front of every run)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    finish(fig, path, dpi=120, bbox_inches="tight")
 
 
 def write_section(case, dirs, out, stem):

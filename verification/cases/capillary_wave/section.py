@@ -23,6 +23,7 @@ from analytic import prosperetti_amplitude  # noqa: E402
 from convergence import observed_order  # noqa: E402
 from figures import display_name, finish, plt  # noqa: E402
 from study_io import read_runs_of  # noqa: E402
+from report_layout import table_head  # noqa: E402
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -101,8 +102,8 @@ def summary(runs):
            "(2/L) sum V sin(kx); the error is the rms over the samples of (a - a_Prosperetti) / a0 (reference/analytic.py, "
            "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log(e_coarse / e_fine) / log(n_fine / n_coarse) "
            "between successive resolutions, none where the error does not fall (reports/convergence.py).", "",
-           "| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | steps "
-           "| wall s |", "|---|---|---|---|---|---|---|---|---|---|"]
+           *table_head("| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | steps "
+                       "| wall s |")]
     findings = []
     rank = {m: i for i, m in enumerate(MODELS)}
     for model, t_end in sorted(table, key=lambda key: (key[1], rank.get(key[0], len(MODELS)), key[0])):

@@ -21,7 +21,7 @@ from convergence import order_text
 from figures import display_name, finish, plt
 from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
-from morris_tables import table
+from report_layout import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
 

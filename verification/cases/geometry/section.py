@@ -20,13 +20,10 @@ import os
 import pathlib
 from collections import defaultdict
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from figures import display_name  # noqa: E402
+from figures import display_name, finish, plt  # noqa: E402
 
 from study_io import read_rows  # noqa: E402
+from report_layout import table_head  # noqa: E402
 
 METRICS = [("angle_l2", "normal angle L2 [rad]"), ("angle_linf", "normal angle Linf [rad]"),
            ("kappa_l2", "kappa L2 / kappa_ref"), ("kappa_linf", "kappa Linf / kappa_ref"),
@@ -72,10 +69,8 @@ def plot(rows, shape, normal, curvature, subset, out):
         axes.flat[0].legend(fontsize=7)
         fig.suptitle(f"{shape}, {arrangement} particles: normal {normal}, curvature {curvature}, {subset} particles "
                      "(solid: fixed h/dx, dashed: fixed h)", fontsize=10)
-        fig.tight_layout()
         path = os.path.join(out, f"geometry_{shape}_{normal}_{curvature}_{subset}_{arrangement}.png")
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
+        finish(fig, path, dpi=100)
         paths.append(path)
     return paths
 
@@ -92,9 +87,8 @@ def table(rows, orders, normal, curvature):
     chosen = [r for r in rows if r["shape"] == "circle" and r["normal"] == normal and r["curvature"] == curvature]
     for subset in ("reliable", "near"):
         lines += [f"#### {subset}", "",
-                  "| arrangement | kernel | series | hdx | 1/dx | count | spurious | angle L2 | angle Linf | "
-                  "kappa L2 | kappa Linf | level L2 | mean |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  *table_head("| arrangement | kernel | series | hdx | 1/dx | count | spurious | angle L2 | angle Linf | "
+                              "kappa L2 | kappa Linf | level L2 | mean |")]
         for arrangement in ("lattice", "jitter0.1", "jitter0.2", "rings"):
             for kernel in ("quintic", "cubic"):
                 for series in ("fixed_hdx", "fixed_h"):
@@ -112,9 +106,8 @@ def table(rows, orders, normal, curvature):
                                 f"{float(r['kappa_level_l2']) / scale:.2e} | "
                                 f"{float(r['kappa_mean_error']) / scale:+.2e} |")
         lines += ["", f"##### observed orders ({subset})", "",
-                  "| arrangement | kernel | series | hdx | angle L2 | angle Linf | kappa L2 | kappa Linf | level L2 | "
-                  "mean |",
-                  "|---|---|---|---|---|---|---|---|---|---|"]
+                  *table_head("| arrangement | kernel | series | hdx | angle L2 | angle Linf | kappa L2 | kappa Linf | level L2 | "
+                              "mean |")]
         fits = defaultdict(dict)
         steps = defaultdict(lambda: defaultdict(list))
         for o in orders:

@@ -16,7 +16,7 @@ import numpy as np
 
 from convergence import observed_order
 from figures import finish, plt
-from morris_tables import table
+from report_layout import table
 from study_io import read_runs_of
 
 

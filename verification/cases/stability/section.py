@@ -12,12 +12,10 @@ import math
 import pathlib
 from collections import Counter, defaultdict
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from figures import finish, plt  # noqa: E402
 
 from study_io import read_record, read_rows, table_path  # noqa: E402
+from report_layout import table_head  # noqa: E402
 
 AXES = {  # the study's axes in table order: (title, what the value is)
     "sigma": ("surface tension sigma", "sigma"),
@@ -192,7 +190,7 @@ def axis_table(rows, axis, models, t_full):
     by_value = axis_rows(rows, axis)
     name = AXES.get(axis, (axis, axis))[1]
     head = [name] + (["dt / sound limit", "dt / viscous limit"] if axis in DT_AXES else []) + models
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    lines = table_head(head)
     for value, cells in by_value.items():
         any_row = next(iter(cells.values()))
         line = [fmt(value)]
@@ -325,9 +323,7 @@ def figure(rows, series, path):
             ax.legend(fontsize=5, ncol=2)
         for j in range(len(models), columns):
             grid[map_rows][j].axis("off")
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    finish(fig, path, dpi=110, layout_rect=(0, 0, 1, 0.95))
 
 
 def section(out, folders):

@@ -12,13 +12,10 @@ import csv
 import pathlib
 from collections import defaultdict
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from figures import display_name  # noqa: E402
+from figures import display_name, finish, plt  # noqa: E402
 
 from study_io import open_table, read_rows  # noqa: E402
+from report_layout import table_head  # noqa: E402
 
 MODELS = ("csf", "stress", "singularity_free")
 
@@ -95,7 +92,7 @@ def compare(groups, better, worse, what):
         lines.append(f"| {describe(key)} vs {other[0]} {other[1]} | {detail} | "
                      f"{'yes' if win else 'no'}{' (beyond seed spread)' if beyond else ''} |")
     summary = f"**{what}**: holds in {wins} of {len(lines)} pairs ({clear} beyond the seed spread)."
-    table = ["", "| configuration vs | measured (mean [min, max] over seeds) | holds |", "|---|---|---|"] + lines if lines else []
+    table = ["", *table_head("| configuration vs | measured (mean [min, max] over seeds) | holds |")] + lines if lines else []
     return wins, len(lines), [summary] + table + [""]
 
 
@@ -108,9 +105,8 @@ def section(out, folders):
           "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "
           "interface (max over the run). vmax/vcap: max speed over the capillary speed "
           "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it).", "",
-          "| kernel | hdx (all/normal/curv.) | model | mu | A | seeds | blown up | end t | final dlog10 KE | "
-          "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | seeds | blown up | end t | final dlog10 KE | "
+                      "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |")]
     for key, rows in sorted(groups.items()):
         f = lambda name: [float(r[name]) for r in rows]
         md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {len(rows)} | "
@@ -154,8 +150,7 @@ def section(out, folders):
         axes[row][0].set_ylabel("log10 KE(t) - log10 KE(0) (seed 1)")
     for ax in axes[1]:
         ax.set_xlabel("t")
-    fig.tight_layout()
-    fig.savefig(out / "static_interface_ke.png", dpi=120)
+    finish(fig, out / "static_interface_ke.png")
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), sharey=True)
     for ax, model in zip(axes, MODELS):
         for key, points in sorted(budget.items()):
@@ -176,8 +171,7 @@ def section(out, folders):
         if ax.lines:
             ax.legend(fontsize=6)
     axes[0].set_ylabel("energy / initial kinetic energy")
-    fig.tight_layout()
-    fig.savefig(out / "static_interface_energy.png", dpi=120)
+    finish(fig, out / "static_interface_energy.png")
     md += ["", "![KE](static_interface_ke.png)", "", "![energy](static_interface_energy.png)", ""]
     return "\n".join(md)
 

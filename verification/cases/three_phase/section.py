@@ -18,6 +18,7 @@ import pathlib
 
 from figures import display_name, finish, plt
 from study_io import read_rows, read_runs_of, table_path
+from report_layout import table_head
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -52,10 +53,9 @@ def summary(runs):
           "about 2 dx / R (the triple point is placed to within dx along each arc), given as 'bound'.", ""]
     if not runs:
         return md + ["No results.", ""], []
-    md += ["| set | model | n | t_end | status | left 0 / 1 / 2 (deg) | right 0 / 1 / 2 (deg) | Neumann (deg) | "
-           "max error (deg) | bound 2dx/R (deg) | R_02, R_12 | arc area / pi R0^2 | p_lens - p_out | Laplace s02/R02, s12/R12 | "
-           "KE end / peak | wall s |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    md += [*table_head("| set | model | n | t_end | status | left 0 / 1 / 2 (deg) | right 0 / 1 / 2 (deg) | Neumann (deg) | "
+                       "max error (deg) | bound 2dx/R (deg) | R_02, R_12 | arc area / pi R0^2 | p_lens - p_out | Laplace s02/R02, s12/R12 | "
+           "KE end / peak | wall s |")]
     series_of = {(r["label"], float(r["t_end"])): ser for r, ser in runs.values()}
     rows = sorted((r for r, _ in runs.values()),
                   key=lambda r: (r["sigmas"], MODELS.index(r["model"]) if r["model"] in MODELS else 9, int(r["resolution"]),
@@ -153,9 +153,7 @@ def plot_lenses(runs, particles, out):
     handles += [plt.Line2D([], [], color="k", lw=0.6, label="fitted arcs 0/2, 1/2"),
                 plt.Line2D([], [], color="k", lw=0.6, ls="--", label="fitted line 0/1")]
     fig.legend(handles=handles, loc="upper center", ncol=5, fontsize=7, frameon=False)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    finish(fig, out, dpi=110, layout_rect=(0, 0, 1, 0.96))
     return True
 
 
