@@ -45,3 +45,7 @@ add_test(NAME report.readme_headline_table
 set_tests_properties(report.readme_headline_table PROPERTIES LABELS report)
 add_test(NAME reports.tools COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_reports.py WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(reports.tools PROPERTIES LABELS unit)
+# The estimators (time mean with its standard error, periods, observed orders with uncertainty) on synthetic series.
+add_test(NAME reports.estimators COMMAND ${Python3_EXECUTABLE} -m unittest reports/test_estimators.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(reports.estimators PROPERTIES LABELS unit)

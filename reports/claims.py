@@ -3,8 +3,12 @@ the papers it cites) concluded, what Brackbill et al. (1992) published, and what
 measured, each verdict computed from the study results (no number here is typed in by hand
 except the published ones, each with its source).
 """
+import math
+
 import cases
-from morris_runs import summary_rows
+from convergence import RESOLVED_SIGMAS
+from morris_numbers import jump_error_estimate
+from morris_runs import read_runs, runs_of
 from report_layout import table_head
 
 static = cases.load_section("static_interface")  # its table readers
@@ -26,27 +30,31 @@ def verdict(holds, pairs):
 MORRIS_SCHEME = {"kernel": "quintic", "hdx": 1.5}  # the scheme of Morris's cases (docs/formulation.md §6.3-6.5)
 
 
-def rod_series(rows, model):
-    """(particles across, relative jump error, late max speed, capillary number, R/dx, status) of the
-    equilibrium rod of Morris's scheme, by resolution (one row per resolution: the last read)."""
-    chosen = {int(r["particles_across"]): r for r in rows
-              if r["case"] == "equilibrium_rod" and r["model"] == model and r["kernel"] == MORRIS_SCHEME["kernel"]
-              and float(r["hdx"]) == MORRIS_SCHEME["hdx"]}
-    return [(n, float(r["pressure_jump"]) / float(r["pressure_jump_expected"]) - 1, float(r["max_speed_late"]),
-             float(r["capillary_number"]), float(r["radius"]) / float(r["dx"]), r["status"])
-            for n, r in sorted(chosen.items())]
+def rod_series(runs, model):
+    """(particles across, relative jump error with its standard error, late max speed, capillary number, R/dx, status)
+    of the equilibrium rod of Morris's scheme, by resolution (one run per resolution: the last read)."""
+    chosen = {r.n: r for r in runs_of(runs, "equilibrium_rod") if r.row["model"] == model
+              and r.row["kernel"] == MORRIS_SCHEME["kernel"] and float(r.row["hdx"]) == MORRIS_SCHEME["hdx"]}
+    return [(n, jump_error_estimate(r), r.num("max_speed_late"), r.num("capillary_number"), r.num("radius") / r.num("dx"),
+             r.row["status"]) for n, r in sorted(chosen.items())]
 
 
 def describe_rod(series):
-    return "; ".join(f"{n} across: Δp error {e:+.1%}, late max speed {v:.3g} (Ca {ca:.2g})"
+    return "; ".join(f"{n} across: Δp error {e.text('+.1f', 100)} %, late max speed {v:.3g} (Ca {ca:.2g})"
                      + (f", {status}" if status != "ok" else "") for n, e, v, ca, _, status in series)
+
+
+def falls(coarse, fine):
+    """The magnitude of an error estimate falls from coarse to fine by more than RESOLVED_SIGMAS uncertainties."""
+    u = math.hypot(coarse.uncertainty or 0.0, fine.uncertainty or 0.0)
+    return abs(coarse.value) - abs(fine.value) > RESOLVED_SIGMAS * u
 
 
 def resolution_claims(rows):
     lines = []
     stress = rod_series(rows, "stress")
     if len(stress) >= 2:
-        grows = abs(stress[-1][1]) > abs(stress[0][1]) and stress[-1][2] > stress[0][2]
+        grows = falls(stress[-1][1], stress[0][1]) and stress[-1][2] > stress[0][2]  # its magnitude rises, resolved
         blown = sum(s[5] == "blown_up" for s in stress)
         verdict = ("not confirmed" if not grows else
                    f"confirmed: error and parasitic speed grow with resolution, {blown} blow-up(s)" if blown else
@@ -56,11 +64,11 @@ def resolution_claims(rows):
                       f"equilibrium rod, stress: {describe_rod(stress)}", verdict))
     free = rod_series(rows, "singularity_free")
     if len(free) >= 2:
-        better = (abs(free[-1][1]) < abs(free[0][1]) and free[-1][3] <= 2 * free[0][3]
-                  and all(s[5] == "ok" for s in free))
+        better = falls(free[0][1], free[-1][1]) and free[-1][3] <= 2 * free[0][3] and all(s[5] == "ok" for s in free)
         lines.append(("Seed report: the singularity-free form is expected to be more stable as the resolution increases",
                       f"equilibrium rod, singularity-free: {describe_rod(free)}",
-                      "confirmed: the error falls, no blow-up, the capillary number stays within a factor 2"
+                      "confirmed: the error falls (by more than two of its standard errors), no blow-up, the capillary "
+                      "number stays within a factor 2"
                       if better else "not confirmed"))
     csf = rod_series(rows, "csf")
     if csf:
@@ -71,8 +79,8 @@ def resolution_claims(rows):
                       "(see the parasitic-current figure)" if min(capillary) > 0 else "not confirmed"))
         resolved = [(e, rdx) for _, e, _, _, rdx, status in csf if rdx >= BRACKBILL_R_OVER_DX[0] and status == "ok"]
         if resolved:
-            ratios = ", ".join(f"{1 + e:.3f} at R/dx = {rdx:g}" for e, rdx in resolved)
-            within = all(BRACKBILL_RATIO[0] <= 1 + e <= BRACKBILL_RATIO[1] for e, _ in resolved)
+            ratios = ", ".join(f"{e.scaled(1.0, 1.0).text('.3f')} at R/dx = {rdx:g}" for e, rdx in resolved)
+            within = all(BRACKBILL_RATIO[0] <= 1 + e.value <= BRACKBILL_RATIO[1] for e, _ in resolved)
             lines.append((f"Brackbill et al. (1992), static cylinder: Δp / (sigma/R) = {BRACKBILL_RATIO[0]} to "
                           f"{BRACKBILL_RATIO[1]} with R/dx = {BRACKBILL_R_OVER_DX[0]} and {BRACKBILL_R_OVER_DX[1]} (their grid CSF)",
                           f"our SPH CSF rod at every R/dx of at least {BRACKBILL_R_OVER_DX[0]}: {ratios}",
@@ -111,7 +119,7 @@ def claims_section(static_dirs, morris_dirs):
                          f"end above their start KE, {static_runs} end at or below it",
                          verdict(static_runs, len(inviscid))))
     if morris_dirs:
-        rows += resolution_claims(summary_rows(morris_dirs))
+        rows += resolution_claims(read_runs(morris_dirs)[0])
     lines = ["Each verdict is computed from the results listed under Provenance. No numbers from Morris (2000) "
              "itself are available to this project (docs/formulation.md §7): his conclusions enter only as the seed "
              "report states them.", "", *table_head("| claim (source) | what we measured | verdict |")]

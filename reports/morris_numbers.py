@@ -6,12 +6,10 @@ import pathlib
 import sys
 from dataclasses import dataclass
 
-import numpy as np
-from scipy.optimize import curve_fit
-
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 import analytic  # noqa: E402
 from convergence import order_text  # noqa: E402
+from estimators import Estimate, period_estimate, time_mean  # noqa: E402
 
 try:
     from viscous_rod import viscous_rod_mode  # noqa: E402
@@ -43,6 +41,24 @@ def jump_error(run):
     return (run.num("pressure_jump") - expected_jump(run)) / expected_jump(run)
 
 
+def jump_estimate(run):
+    """Delta p with the standard error of its time mean: the batch mean (estimators.time_mean) of the series over the
+    second half of the run, the samples the summary's mean is taken over; the summary's value alone without series."""
+    if not run.series or "pressure_jump" not in run.series:
+        return Estimate(run.num("pressure_jump"))
+    return time_mean(run.series["t"], run.series["pressure_jump"], 0.5 * run.num("t_final"))
+
+
+def jump_error_estimate(run):
+    """The relative Delta p error against Young-Laplace, with its standard error."""
+    return jump_estimate(run).scaled(1 / expected_jump(run), -1.0)
+
+
+def percent_estimate(estimate):
+    """A relative error in percent with its uncertainty ('+13.3 ± 0.53')."""
+    return estimate.text("+.3g", 100)
+
+
 def jump_text(run):
     return fmt(run.num("pressure_jump")) if math.isfinite(run.num("pressure_jump")) else NA_INSIDE
 
@@ -60,8 +76,10 @@ def period_error(run, period):
 
 
 def observed_order(coarse, fine):
-    """The observed order of the pressure-jump error between two runs (reports/convergence.py)."""
-    return order_text(jump_error(coarse), jump_error(fine), coarse.n, fine.n)
+    """The observed order of the pressure-jump error between two runs, with its uncertainty from the errors' standard
+    errors, or "not resolved" (reports/convergence.py)."""
+    c, f = jump_error_estimate(coarse), jump_error_estimate(fine)
+    return order_text(c.value, f.value, coarse.n, fine.n, u_coarse=c.uncertainty, u_fine=f.uncertainty)
 
 
 def difference_order(three):
@@ -88,29 +106,31 @@ def difference_text(three):
 
 @dataclass
 class Fit:
-    period: float
+    period: float         # the damped-sinusoid fit's period
     damping: float
     rms_relative: float   # RMS residual / max |D| over the fitted samples
-
-
-def damped(t, amplitude, damping, omega, phase, offset):
-    return amplitude * np.exp(-damping * t) * np.cos(omega * t + phase) + offset
+    amplitude: float      # |A| of the fitted mode
+    estimate: Estimate    # the period with the fit's standard error and, as systematic, its difference from the
+                          # period of the crossings of the mean over the same samples
 
 
 def damped_fit(run):
-    """Fit A exp(-g t) cos(w t + phi) + c to D(t) for t > FIT_FROM; None when the fit fails.
-    Initial guess: w from T0, g = 10, phi = -pi/2 (D rises from 0), A = max |D|, c = 0."""
+    """The damped-sinusoid fit A exp(-g t) cos(w t + phi) + c to D(t) for t > FIT_FROM (estimators.period_estimate;
+    initial guess w from T0, g = 10, phi = -pi/2: D rises from 0); None when it fails."""
     if not run.series:
         return None
     t, d = run.series["t"], run.series["deformation"]
-    t, d = t[t > FIT_FROM], d[t > FIT_FROM]
-    guess = (np.max(np.abs(d)), 10.0, 2 * math.pi / inviscid_period(run), -math.pi / 2, 0.0)
-    try:
-        p, _ = curve_fit(damped, t, d, p0=guess, maxfev=20000)
-    except (RuntimeError, ValueError):
+    estimate, fit, _ = period_estimate(t[t > FIT_FROM], d[t > FIT_FROM], inviscid_period(run))
+    if fit is None:
         return None
-    rms = math.sqrt(np.mean((d - damped(t, *p)) ** 2))
-    return Fit(2 * math.pi / abs(p[2]), p[1], rms / np.max(np.abs(d)))
+    return Fit(fit.period.value, fit.damping, fit.rms_relative, fit.amplitude, estimate)
+
+
+def fit_period_error(run):
+    """(T - T0) / T0 of the damped fit's period, with its uncertainty (the fit's standard error and its difference from
+    the crossings' period); NaN without a fit."""
+    fit = damped_fit(run)
+    return fit.estimate.scaled(1 / inviscid_period(run), -1.0) if fit else Estimate(math.nan)
 
 
 def viscous_reference(run):

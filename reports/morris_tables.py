@@ -8,8 +8,10 @@ import numpy as np
 
 from morris_numbers import (difference_order, difference_text, expected_jump, fmt, inviscid_period, irrotational_damping,
                             laplace_label,
-                            jump_error, jump_text, observed_order, percent, period_error, viscous_reference)
+                            jump_error, jump_error_estimate, jump_text, observed_order, percent, percent_estimate, period_error,
+                            viscous_reference)
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
+from convergence import order_text
 from report_layout import table
 
 
@@ -17,7 +19,7 @@ def rod_rows(runs):
     rows = []
     for model_runs in by_model(runs).values():
         for i, r in enumerate(model_runs):
-            rows.append([r.model, r.n, fmt(r.num("dx")), jump_text(r), fmt(expected_jump(r)), percent(jump_error(r)),
+            rows.append([r.model, r.n, fmt(r.num("dx")), jump_text(r), fmt(expected_jump(r)), percent_estimate(jump_error_estimate(r)),
                          observed_order(model_runs[i - 1], r) if i else "–",
                          difference_text(model_runs[i - 2:i + 1]) if i >= 2 else "–",
                          fmt(r.num("max_speed_late")), fmt(r.num("capillary_number")),
@@ -28,15 +30,18 @@ def rod_rows(runs):
 
 def rod_section(runs, title="Equilibrium rod", figure_prefix="morris"):
     L = laplace_label(runs[0])
-    header = ["model", "particles across", "dx", "Δp (mean, t ≥ t_end/2)", L, "Δp error %",
-              "order vs previous resolution (from the error)", "order from successive differences (limit)",
+    header = ["model", "particles across", "dx", "Δp (mean, t ≥ t_end/2)", L, "Δp error % ± standard error",
+              "order vs previous resolution (from the error, ± its uncertainty)", "order from successive differences (limit)",
               "late max abs(v)", "Ca = μ max abs(v) / σ", "max abs(v), last 10 %", "Ca, last 10 %", "late mean abs(v)",
               "status", "wall s"]
     return [f"### {title}", "",
             f"R = {fmt(runs[0].num('radius'))}, {L} = {fmt(expected_jump(runs[0]))}, μ = {fmt(runs[0].mu)}, "
             f"t_end = {fmt(runs[0].num('t_final'))}. Δp: mean EOS pressure inside r < R - support minus outside "
-            "r > R + support, averaged over the second half of the run. Order vs previous resolution: "
-            f"log(abs(e_coarse)/abs(e_fine)) / log(n_fine/n_coarse) of the Δp error against {L}. Order from "
+            "r > R + support, averaged over the second half of the run; its standard error from the means of five "
+            "contiguous batches of the samples (reports/estimators.py). Order vs previous resolution: "
+            f"log(abs(e_coarse)/abs(e_fine)) / log(n_fine/n_coarse) of the Δp error against {L}, with the uncertainty "
+            "propagated from the two errors' standard errors; 'not resolved' where the errors differ by less than two "
+            "of their combined uncertainties or the finer one is within two of its own of 0 (reports/convergence.py). Order from "
             f"successive differences: log(abs(Δp_2n - Δp_n) / abs(Δp_4n - Δp_2n)) / log 2, which does not use {L}, "
             "with the geometric limit of the sequence in brackets. Late max abs(v): the largest particle speed over "
             "the second half (the parasitic current), and over the last 10 % of the run (it is still falling at t_end "
@@ -51,7 +56,7 @@ def square_rows(runs):
     for r in runs:
         radius = r.num("radius")
         corner0 = fmt(r.series["corner_radius"][0]) if r.series else "–"
-        rows.append([r.model, r.n, jump_text(r), percent(jump_error(r)), fmt(r.num("equivalent_radius")),
+        rows.append([r.model, r.n, jump_text(r), percent_estimate(jump_error_estimate(r)), fmt(r.num("equivalent_radius")),
                      percent(r.num("equivalent_radius") / radius - 1), corner0, fmt(r.num("corner_radius")),
                      fmt(r.num("max_speed_late")), fmt(r.num("capillary_number")), r.row["status"]])
     return rows
@@ -59,7 +64,7 @@ def square_rows(runs):
 
 def square_section(runs):
     radius = runs[0].num("radius")
-    header = ["model", "particles across", "Δp (mean, t ≥ t_end/2)", "Δp error %", "equivalent radius at t_end",
+    header = ["model", "particles across", "Δp (mean, t ≥ t_end/2)", "Δp error % ± standard error", "equivalent radius at t_end",
               "equivalent radius error %", "corner radius at t = 0", "corner radius at t_end", "late max abs(v)",
               "Ca", "status"]
     return ["### Square droplet", "",
@@ -96,7 +101,7 @@ def reference_cells(run, fit):
     if reference is None:
         return [NOT_AVAILABLE, "–", "–"]
     period, damping = reference
-    differences = [percent(fit.period / period - 1), percent(fit.damping / damping - 1)] if fit else ["–", "–"]
+    differences = [percent_estimate(fit.estimate.scaled(1 / period, -1.0)), percent(fit.damping / damping - 1)] if fit else ["–", "–"]
     return [f"T {fmt(period)}, γ {fmt(damping)}"] + differences
 
 
@@ -104,7 +109,9 @@ def fit_rows(runs, fits):
     rows = []
     for r in runs:
         fit = fits[r.row["label"]]
-        cells = [fmt(fit.period), percent(period_error(r, fit.period)), fmt(fit.damping),
+        t0 = inviscid_period(r)
+        versus_t0 = percent_estimate(fit.estimate.scaled(1 / t0, -1.0)) if r.mu <= INVISCID_MU_LIMIT else "–"
+        cells = [fit.estimate.text(), versus_t0, fmt(fit.damping),
                  fmt(fit.rms_relative, ".2g")] if fit else ["fit failed" if r.series else "no series", "–", "–", "–"]
         rows.append([r.model, r.n, fmt(r.mu)] + cells + reference_cells(r, fit) + [fmt(irrotational_damping(r))])
     return rows
@@ -117,7 +124,7 @@ def oscillation_section(runs, fits, title="Oscillating rod", figure="morris_osci
               "T from quarter-drop x_c",
               "vs T0 %", "T from x semi-axis", "vs T0 %", f"Δp (mean, t ≥ t_end/2; {laplace_label(runs[0])} = {fmt(expected_jump(runs[0]))})",
               "late max abs(v)", "Ca", "status"]
-    fit_header = ["model", "particles across", "μ", "fitted T = 2π/ω", "fitted T vs T0 %", "fitted γ",
+    fit_header = ["model", "particles across", "μ", "fitted T = 2π/ω ± uncertainty", "fitted T vs T0 %", "fitted γ",
                   "RMS residual / max abs(D)", "viscous reference (viscous_rod.py)", "fitted T vs reference %",
                   "fitted γ vs reference %", "irrotational estimate γ ≈ 2n²ν/R²"]
     return [f"### {title}", "",
@@ -128,7 +135,10 @@ def oscillation_section(runs, fits, title="Oscillating rod", figure="morris_osci
             f"of the drop's quarter and of the x semi-axis. Errors against T0 only for μ ≤ {INVISCID_MU_LIMIT:g}: "
             "with more viscosity the damping lengthens the period.", ""] + table(header, oscillation_rows(runs)) + \
         [f"Damped-sinusoid fit A exp(-γ t) cos(ω t + φ) + c to D(t) over t > {FIT_FROM:g} (least squares, initial "
-         "guess ω = 2π/T0, γ = 10). The RMS residual relative to the largest abs(D) says how well one damped mode "
+         "guess ω = 2π/T0, γ = 10). The period's uncertainty combines the fit's standard error (from its covariance, "
+         "the residuals taken as independent) and, as a systematic part, the difference between the fitted period and "
+         "that of the crossings of the mean over the same samples (reports/estimators.py); 'fit only' where D crosses its "
+         "mean fewer than twice (no second estimate: the uncertainty is the fit's alone). The RMS residual relative to the largest abs(D) says how well one damped mode "
          "describes the run. The irrotational γ is an order-of-magnitude estimate (it leaves out the interface's "
          "vortical layer), not a reference.", ""] + table(fit_header, fit_rows(runs, fits)) + \
         [f"![{title}]({figure})", ""]
@@ -176,9 +186,25 @@ def best_jump_sentences(runs, what):
         return []
     top, finest_runs = finest(usable)
     ranked = sorted(finest_runs, key=lambda r: abs(jump_error(r)))
-    others = ", ".join(f"{r.model} {percent(jump_error(r))} %" for r in ranked[1:])
-    return [f"{what}, {top} across: the smallest Δp error is {ranked[0].model}'s ({percent(jump_error(ranked[0]))} %)"
+    others = ", ".join(f"{r.model} {percent_estimate(jump_error_estimate(r))} %" for r in ranked[1:])
+    return [f"{what}, {top} across: the smallest Δp error is {ranked[0].model}'s "
+            f"({percent_estimate(jump_error_estimate(ranked[0]))} %, ± the standard error of the time mean)"
             + (f"; then {others}." if others else ".")]
+
+
+def order_sentences(groups, error, what):
+    """Per group of runs (in ascending resolution), the observed order of error(run), an Estimate, between successive
+    resolutions: with its uncertainty, or "not resolved" where the change is within the errors' uncertainties
+    (reports/convergence.py)."""
+    lines = []
+    for name, runs in groups.items():
+        usable = [(r, error(r)) for r in runs]
+        usable = [(r, e) for r, e in usable if math.isfinite(e.value)]
+        parts = [f"{c.n}→{f.n}: {order_text(ec.value, ef.value, c.n, f.n, u_coarse=ec.uncertainty, u_fine=ef.uncertainty)} "
+                 f"(error {percent_estimate(ec)} → {percent_estimate(ef)} %)" for (c, ec), (f, ef) in zip(usable, usable[1:])]
+        if parts:
+            lines.append(f"{what}, {name}: observed order of the error " + "; ".join(parts) + ".")
+    return lines
 
 
 def trend(values):
@@ -277,9 +303,9 @@ def fit_summary(run, fit):
     """One model's fitted period and damping against the viscous reference (or T0 when it is missing)."""
     reference = viscous_reference(run)
     if reference is None:
-        return (f"{run.model} T {fmt(fit.period)} ({percent(fit.period / inviscid_period(run) - 1)} % vs T0), "
-                f"γ {fmt(fit.damping)}")
-    return (f"{run.model} T {fmt(fit.period)} ({percent(fit.period / reference[0] - 1)} %), "
+        return (f"{run.model} T {fit.estimate.text()} ({percent_estimate(fit.estimate.scaled(1 / inviscid_period(run), -1.0))} % "
+                f"vs T0), γ {fmt(fit.damping)}")
+    return (f"{run.model} T {fit.estimate.text()} ({percent_estimate(fit.estimate.scaled(1 / reference[0], -1.0))} %), "
             f"γ {fmt(fit.damping)} ({percent(fit.damping / reference[1] - 1)} %)")
 
 

@@ -12,15 +12,15 @@ configuration runs in three formulations, told apart in the tables: number-densi
 rods), and Morris' mass formulation at 1:1000 (the control). Returns the markdown (the
 section "Density ratio 1000"), density_ratio_static.png and density_ratio_oscillation.png.
 """
-import math
 from collections import defaultdict
 
 import numpy as np
 
-from convergence import order_text
 from figures import display_name, finish, plt
-from morris_numbers import expected_jump, fmt, inviscid_period, jump_error, percent
+from morris_numbers import (expected_jump, fit_period_error, fmt, inviscid_period, jump_error, jump_error_estimate, percent,
+                            percent_estimate)
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
+from morris_tables import order_sentences
 from report_layout import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
@@ -49,20 +49,13 @@ def period_error(run):
     return run.num("period_deformation") / inviscid_period(run) - 1
 
 
-def observed_orders(runs, error, what):
-    """Per model and formulation, the order of the error between successive resolutions."""
+def groups_of(runs):
+    """{"model [formulation]": its runs that did not blow up, in ascending resolution}."""
     groups = defaultdict(list)
     for r in ordered(runs):
-        if r.row["status"] == "ok" and math.isfinite(error(r)):
-            groups[(base_model(r), formulation(r))].append(r)
-    lines = []
-    for (model, form), group in groups.items():
-        for coarse, fine in zip(group, group[1:]):
-            e_c, e_f = error(coarse), error(fine)
-            order = order_text(e_c, e_f, coarse.n, fine.n)
-            lines.append(f"{what}, {model} [{form}]: error {percent(e_c)} % → {percent(e_f)} % from {coarse.n} to "
-                         f"{fine.n} across, observed order {order}.")
-    return lines
+        if r.row["status"] == "ok":
+            groups[f"{base_model(r)} [{formulation(r)}]"].append(r)
+    return groups
 
 
 def ratio_comparison(runs, error, what):
@@ -92,9 +85,9 @@ def mass_sentences(runs, what):
 
 def static_section(runs, out):
     header = ["model", "formulation", "particles across", "status", f"Δp (σ/R = {fmt(expected_jump(runs[0]))})",
-              "Δp error %", "late max abs(v)", "Ca = μ_drop max abs(v) / σ", "steps", "wall s"]
+              "Δp error % ± standard error", "late max abs(v)", "Ca = μ_drop max abs(v) / σ", "steps", "wall s"]
     rows = [[base_model(r), formulation(r), r.n, status(r), fmt(r.num("pressure_jump")),
-             percent(jump_error(r)) if r.row["status"] == "ok" else "–", fmt(r.num("max_speed_late"), ".3g"),
+             percent_estimate(jump_error_estimate(r)) if r.row["status"] == "ok" else "–", fmt(r.num("max_speed_late"), ".3g"),
              fmt(r.num("capillary_number"), ".3g"), r.row["steps"], fmt(r.num("wall_seconds"), ".0f")]
             for r in ordered(runs)]
     plot_static(runs, out / "density_ratio_static.png")
@@ -173,11 +166,11 @@ def section(out, folders):
     if static:
         md += static_section(static, out)
         findings += ratio_comparison(static, jump_error, "Static drop Δp") + \
-            observed_orders(static, jump_error, "Static drop Δp") + mass_sentences(static, "Static drop")
+            order_sentences(groups_of(static), jump_error_estimate, "Static drop Δp") + mass_sentences(static, "Static drop")
     if oscillating:
         md += oscillating_section(oscillating, out)
         findings += ratio_comparison(oscillating, period_error, "Oscillating drop period") + \
-            observed_orders(oscillating, period_error, "Oscillating drop period") + \
+            order_sentences(groups_of(oscillating), fit_period_error, "Oscillating drop period (damped fit)") + \
             mass_sentences(oscillating, "Oscillating drop")
     if not runs:
         findings = ["No density-ratio runs found."]

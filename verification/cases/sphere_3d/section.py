@@ -10,31 +10,13 @@ reads the 2D cases, with the same rules for several folders and unfinished runs)
 OUT (returning the section "3D drops"): sphere_rod_pressure_jump.png, sphere_parasitic.png and
 sphere_oscillation.png. The tables and figures are the Morris report's, with 3D analytic values.
 """
-import math
-
-from convergence import order_text
 from morris_figures import plot_oscillation, plot_parasitic, plot_rod_jump
-from morris_numbers import damped_fit, fmt, inviscid_period, jump_error, percent, period_error
+from morris_numbers import damped_fit, fit_period_error, fmt, inviscid_period, jump_error_estimate
 from morris_runs import SPHERE_CASES, by_model, read_runs, runs_of
-from morris_tables import (fit_sentences, oscillation_section, period_sentences, rod_findings, rod_section,
-                           status_sentence)
+from morris_tables import (fit_sentences, order_sentences, oscillation_section, period_sentences, rod_findings,
+                           rod_section, status_sentence)
 
 DEFORMATION_3D = "D = <x²> - (<y²> + <z²>)/2 (mode 2 about x, in the drop's centroid frame)"
-
-
-def observed_orders(runs, error, what):
-    """Per model, the observed order between successive resolutions (reports/convergence.py)."""
-    lines = []
-    for model, model_runs in by_model(runs).items():
-        usable = [r for r in model_runs if math.isfinite(error(r))]
-        orders = []
-        for coarse, fine in zip(usable, usable[1:]):
-            e_c, e_f = error(coarse), error(fine)
-            orders.append(f"{coarse.n}→{fine.n}: {order_text(e_c, e_f, coarse.n, fine.n)} (error {percent(e_c)} → "
-                          f"{percent(e_f)} %)")
-        if orders:
-            lines.append(f"{what}, {model}: observed order of the error " + "; ".join(orders) + ".")
-    return lines
 
 
 def section(out, folders):
@@ -50,16 +32,15 @@ def section(out, folders):
     findings = [status_sentence(list(runs.values()))] if runs else ["No 3D runs found."]
     if static:
         md += rod_section(static, title="Static sphere", figure_prefix="sphere")
-        findings += rod_findings(static, "Static sphere") + observed_orders(static, jump_error, "Static sphere Δp")
+        findings += rod_findings(static, "Static sphere") + order_sentences(by_model(static), jump_error_estimate, "Static sphere Δp")
         plot_rod_jump(static, out / "sphere_rod_pressure_jump.png", title="Static sphere")
         plot_parasitic(static, out / "sphere_parasitic.png", title="Static sphere")
     if oscillating:
         fits = {r.row["label"]: damped_fit(r) for r in oscillating}
         md += oscillation_section(oscillating, fits, title="Oscillating sphere", figure="sphere_oscillation.png",
                                   deformation=DEFORMATION_3D)
-        period = lambda r: period_error(r, r.num("period_deformation"))
         findings += period_sentences(oscillating, "Oscillating sphere") + \
-            observed_orders(oscillating, period, "Oscillating sphere period from D") + \
+            order_sentences(by_model(oscillating), fit_period_error, "Oscillating sphere period (damped fit)") + \
             fit_sentences(oscillating, fits, "Oscillating sphere") + \
             [f"Oscillating sphere: inviscid mode-2 period T0 = {fmt(inviscid_period(oscillating[0]))}; no viscous "
              "3D reference for two fluids is implemented (Lamb's rate is for a drop in vacuum), so the fitted damping "

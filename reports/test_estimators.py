@@ -1,0 +1,135 @@
+"""The estimator module (reports/estimators.py) and the observed order with its uncertainty (reports/convergence.py)
+on synthetic series whose answers are known: an AR(1) series (the standard error of a correlated mean), a damped
+cosine with white noise (the period from the fit and from crossings), a sampled sine (the rule of
+solver/analysis/series_estimates.hpp), and error pairs of known order. Every tolerance is derived in its test from
+the sampling statistics or the discretisation. Run: /usr/bin/python3 -m unittest reports/test_estimators.py
+"""
+import math
+import pathlib
+import sys
+import unittest
+
+import numpy as np
+from scipy.signal import lfilter
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from convergence import observed_order, order_text  # noqa: E402
+from estimators import Estimate, batch_mean, period_estimate, period_from_crossings, time_mean  # noqa: E402
+
+
+def ar1(rng, n, phi):
+    """x_i = phi x_(i-1) + e_i, e ~ N(0, 1), started from its stationary distribution."""
+    e = rng.standard_normal(n)
+    e[0] /= math.sqrt(1 - phi ** 2)
+    return lfilter([1.0], [1.0, -phi], e)
+
+
+class StandardErrorOfACorrelatedMean(unittest.TestCase):
+    """AR(1) with phi = 0.9: the variance of the mean of n samples is (1 / (1 - phi^2)) (1 + phi) / (1 - phi) / n
+    (to O(1/n^2)), 19 times the naive variance / n. Batch means of 5 batches of 4000 (correlation time
+    (1 + phi) / (1 - phi) = 19 samples: batch bias ~ 19/4000, negligible) estimate it with 4 degrees of freedom."""
+    PHI, N, REPEATS = 0.9, 20000, 200
+
+    def setUp(self):
+        rng = np.random.default_rng(20261221)
+        self.series = [ar1(rng, self.N, self.PHI) for _ in range(self.REPEATS)]
+        self.true_variance = (1 / (1 - self.PHI ** 2)) * (1 + self.PHI) / (1 - self.PHI) / self.N
+
+    def test_the_squared_standard_error_is_the_variance_of_the_mean_on_average(self):
+        estimates = np.array([batch_mean(x)[1] ** 2 for x in self.series])
+        # each estimate is variance x chi2_4 / 4: relative spread sqrt(2/4); the mean of 200: 0.71 / sqrt(200) = 5 %
+        tolerance = 3 * math.sqrt(2 / 4) / math.sqrt(self.REPEATS)
+        self.assertLess(abs(estimates.mean() / self.true_variance - 1), tolerance)
+
+    def test_the_mean_falls_within_two_standard_errors_as_often_as_t_with_4_degrees_of_freedom_says(self):
+        inside = np.mean([abs(np.mean(x)) <= 2 * batch_mean(x)[1] for x in self.series])
+        expected = 0.8838  # P(|t_4| <= 2)
+        tolerance = 3 * math.sqrt(expected * (1 - expected) / self.REPEATS)  # binomial spread of the fraction
+        self.assertLess(abs(inside - expected), tolerance)
+
+    def test_the_naive_error_of_independent_samples_would_be_four_times_too_small(self):
+        naive = np.mean([np.var(x, ddof=1) / self.N for x in self.series])
+        self.assertLess(naive, self.true_variance / 10)  # 1/19 of it: why the batches
+
+    def test_time_mean_is_the_batch_mean_of_the_samples_from_start(self):
+        t = np.arange(100) * 0.1
+        y = np.sin(t)
+        self.assertEqual(time_mean(t, y, 5.0), Estimate(*batch_mean(y[t >= 5.0])))
+
+
+class PeriodOfADampedOscillation(unittest.TestCase):
+    """y = exp(-gamma t) cos(2 pi t / T) + noise, T = 0.4, gamma = 1, t in [0, 2] every 1e-3, white noise of 1 % of
+    the amplitude: the fit's model is exact and its covariance error valid, so the fitted period is within 3 of its
+    standard errors of T (a 0.3 % chance to fail for one seed; the seed is fixed)."""
+    T, GAMMA = 0.4, 1.0
+
+    def series(self, noise, seed=7):
+        t = np.arange(0, 2.0 + 1e-12, 1e-3)
+        rng = np.random.default_rng(seed)
+        return t, np.exp(-self.GAMMA * t) * np.cos(2 * math.pi * t / self.T) + noise * rng.standard_normal(len(t))
+
+    def test_the_fitted_period_is_within_three_standard_errors(self):
+        estimate, fit, _ = period_estimate(*self.series(0.01), period_guess=0.35)
+        self.assertIsNotNone(fit)
+        self.assertLess(abs(fit.period.value - self.T), 3 * fit.period.error)
+        self.assertLess(abs(fit.damping - self.GAMMA), 0.05)  # 1 % noise over 5 periods: the rate to a few %
+
+    def test_the_crossings_differ_by_their_bias_and_the_estimate_carries_it_as_systematic(self):
+        estimate, fit, crossing = period_estimate(*self.series(0.01), period_guess=0.35)
+        self.assertAlmostEqual(estimate.systematic, abs(fit.period.value - crossing.value), places=15)
+        # the crossings of the samples' mean, not of 0: the damping shifts the mean and the crossings with it
+        self.assertGreater(estimate.systematic, fit.period.error)
+        self.assertLess(abs(estimate.value - self.T), 2 * estimate.uncertainty)
+
+    def test_without_crossings_the_fit_stands_alone_and_says_so(self):
+        t = np.arange(0, 0.15, 1e-3)  # less than half a period: one crossing of the mean at most
+        y = np.exp(-self.GAMMA * t) * np.cos(2 * math.pi * t / self.T)
+        estimate, fit, crossing = period_estimate(t, y, period_guess=self.T)
+        self.assertTrue(math.isnan(crossing.value))
+        self.assertEqual(estimate.note, "fit only")
+
+
+class PeriodFromCrossings(unittest.TestCase):
+    def test_is_the_period_of_a_sampled_sine_over_whole_periods(self):
+        # the case test_analysis.cpp checks the C++ rule on: crossings 1e-3 apart, linear interpolation, O(dt^2 / T)
+        t = np.arange(901) * 1e-3
+        estimate = period_from_crossings(t, np.sin(2 * math.pi * t / 0.3))
+        self.assertLess(abs(estimate.value - 0.3), 1e-5)
+        self.assertLess(estimate.error, 1e-5)  # equal half periods: their spread is interpolation round-off
+
+    def test_has_no_period_below_two_crossings(self):
+        self.assertTrue(math.isnan(period_from_crossings([0, 1, 2, 3], [0, 1, 2, 3]).value))
+
+
+class OrderWithItsUncertainty(unittest.TestCase):
+    def test_a_second_order_error_with_its_propagated_uncertainty(self):
+        order = observed_order(0.1, 0.025, 25, 50, 0.001, 0.001)
+        self.assertAlmostEqual(order.value, 2.0, places=12)
+        self.assertAlmostEqual(order.uncertainty, math.hypot(0.01, 0.04) / math.log(2), places=12)
+        self.assertEqual(order_text(0.1, 0.025, 25, 50, u_coarse=0.001, u_fine=0.001), "2 ± 0.059")
+
+    def test_a_change_within_the_noise_is_not_resolved(self):
+        order = observed_order(0.10, 0.08, 25, 50, 0.03, 0.03)  # differ by 0.02 < 2 x hypot(0.03, 0.03)
+        self.assertIsNone(order.value)
+        self.assertTrue(order.reason.startswith("not resolved"))
+
+    def test_a_finer_error_within_its_uncertainty_of_zero_is_not_resolved(self):
+        order = observed_order(0.1, 0.001, 25, 50, 0.001, 0.002)
+        self.assertIsNone(order.value)
+        self.assertIn("of 0", order.reason)
+
+    def test_without_uncertainties_the_order_is_as_before(self):
+        self.assertEqual(observed_order(0.1, 0.025, 25, 50), (2.0, "", None))
+
+
+class EstimateText(unittest.TestCase):
+    def test_scaled_and_written(self):
+        e = Estimate(4.5306, 0.0213).scaled(1 / 4, -1.0)
+        self.assertAlmostEqual(e.value, 0.13265, places=12)
+        self.assertEqual(e.text("+.3g", 100), "+13.3 ± 0.53")
+        self.assertEqual(Estimate(1.0).text(), "1")
+        self.assertEqual(Estimate(1.0, 0.1, 0.2, "fit only").text(), "1 ± 0.22 (fit only)")
+
+
+if __name__ == "__main__":
+    unittest.main()
