@@ -10,6 +10,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"
 import analytic  # noqa: E402
 from convergence import order_text  # noqa: E402
 from estimators import Estimate, period_estimate, time_mean  # noqa: E402
+from run_flags import capillary_speed, flags  # noqa: E402
 
 try:
     from viscous_rod import viscous_rod_mode  # noqa: E402
@@ -117,13 +118,16 @@ class Fit:
 def damped_fit(run):
     """The damped-sinusoid fit A exp(-g t) cos(w t + phi) + c to D(t) for t > FIT_FROM (estimators.period_estimate;
     initial guess w from T0, g = 10, phi = -pi/2: D rises from 0); None when it fails."""
-    if not run.series:
-        return None
-    t, d = run.series["t"], run.series["deformation"]
-    estimate, fit, _ = period_estimate(t[t > FIT_FROM], d[t > FIT_FROM], inviscid_period(run))
-    if fit is None:
-        return None
-    return Fit(fit.period.value, fit.damping, fit.rms_relative, fit.amplitude, estimate)
+    if "_fit" in run.__dict__:  # fitted once per run (the tables and the flags ask for it)
+        return run.__dict__["_fit"]
+    result = None
+    if run.series:
+        t, d = run.series["t"], run.series["deformation"]
+        estimate, fit, _ = period_estimate(t[t > FIT_FROM], d[t > FIT_FROM], inviscid_period(run))
+        if fit is not None:
+            result = Fit(fit.period.value, fit.damping, fit.rms_relative, fit.amplitude, estimate)
+    run.__dict__["_fit"] = result
+    return result
 
 
 def fit_period_error(run):
@@ -131,6 +135,21 @@ def fit_period_error(run):
     the crossings' period); NaN without a fit."""
     fit = damped_fit(run)
     return fit.estimate.scaled(1 / inviscid_period(run), -1.0) if fit else Estimate(math.nan)
+
+
+OSCILLATING_CASES = ("oscillating_rod", "oscillating_sphere", "density_ratio_oscillating_drop")
+
+
+def flags_text(run):
+    """The run's flags (reports/run_flags.py: unstable, late growth, no oscillation), '–' when none applies."""
+    if not run.series:
+        return "no series"
+    oscillating = run.case in OSCILLATING_CASES
+    fit = damped_fit(run) if oscillating else None
+    found = flags(run.series["t"], run.series["max_speed"], run.num("t_final"), run.row["status"],
+                  capillary_speed(run.num("sigma"), min(run.rho_in, run.rho_out), run.num("dx")),
+                  run.series["deformation"] if oscillating else None, (fit.amplitude, fit.damping, fit.period) if fit else None)
+    return "; ".join(found) or "–"
 
 
 def viscous_reference(run):

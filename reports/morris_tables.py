@@ -8,11 +8,19 @@ import numpy as np
 
 from morris_numbers import (difference_order, difference_text, expected_jump, fmt, inviscid_period, irrotational_damping,
                             laplace_label,
-                            jump_error, jump_error_estimate, jump_text, observed_order, percent, percent_estimate, period_error,
+                            flags_text, jump_error, jump_error_estimate, jump_text, observed_order, percent, percent_estimate, period_error,
                             viscous_reference)
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
 from convergence import order_text
 from report_layout import table
+from run_flags import LATE_GROWTH_FACTOR, NO_OSCILLATION_FRACTION, OVERDAMPED_DECAY
+
+
+FLAGS_LEGEND = (f"*unstable*: blown up, or a particle faster than the capillary speed sqrt(σ / (ρ_min dx)); *late "
+                f"growth*: the largest speed over the last 20 % of the run above {LATE_GROWTH_FACTOR:g} × that over the "
+                f"middle 20 %; *no oscillation* (oscillating cases): no damped-sinusoid fit, its amplitude below "
+                f"{NO_OSCILLATION_FRACTION:g} of the largest abs(D), or its mode decaying more than ×{OVERDAMPED_DECAY:g} "
+                "in a period (near or beyond critical damping) (reports/run_flags.py).")
 
 
 def rod_rows(runs):
@@ -24,7 +32,7 @@ def rod_rows(runs):
                          difference_text(model_runs[i - 2:i + 1]) if i >= 2 else "–",
                          fmt(r.num("max_speed_late")), fmt(r.num("capillary_number")),
                          fmt(r.final_max("max_speed")), fmt(r.mu * r.final_max("max_speed") / r.num("sigma")),
-                         fmt(r.late_mean("mean_speed")), r.row["status"], fmt(r.num("wall_seconds"), ".0f")])
+                         fmt(r.late_mean("mean_speed")), r.row["status"], flags_text(r), fmt(r.num("wall_seconds"), ".0f")])
     return rows
 
 
@@ -33,7 +41,7 @@ def rod_section(runs, title="Equilibrium rod", figure_prefix="morris"):
     header = ["model", "particles across", "dx", "Δp (mean, t ≥ t_end/2)", L, "Δp error % ± standard error",
               "order vs previous resolution (from the error, ± its uncertainty)", "order from successive differences (limit)",
               "late max abs(v)", "Ca = μ max abs(v) / σ", "max abs(v), last 10 %", "Ca, last 10 %", "late mean abs(v)",
-              "status", "wall s"]
+              "status", "flags", "wall s"]
     return [f"### {title}", "",
             f"R = {fmt(runs[0].num('radius'))}, {L} = {fmt(expected_jump(runs[0]))}, μ = {fmt(runs[0].mu)}, "
             f"t_end = {fmt(runs[0].num('t_final'))}. Δp: mean EOS pressure inside r < R - support minus outside "
@@ -45,7 +53,8 @@ def rod_section(runs, title="Equilibrium rod", figure_prefix="morris"):
             f"successive differences: log(abs(Δp_2n - Δp_n) / abs(Δp_4n - Δp_2n)) / log 2, which does not use {L}, "
             "with the geometric limit of the sequence in brackets. Late max abs(v): the largest particle speed over "
             "the second half (the parasitic current), and over the last 10 % of the run (it is still falling at t_end "
-            "for most runs: the figure); late mean abs(v): the particle-mean speed averaged over the second half.",
+            "for most runs: the figure); late mean abs(v): the particle-mean speed averaged over the second half. "
+            f"Flags: {FLAGS_LEGEND}",
             ""] + table(header, rod_rows(runs)) + \
         [f"![{title} pressure jump]({figure_prefix}_rod_pressure_jump.png)", "",
          f"![{title} parasitic currents]({figure_prefix}_parasitic.png)", ""]
@@ -58,7 +67,7 @@ def square_rows(runs):
         corner0 = fmt(r.series["corner_radius"][0]) if r.series else "–"
         rows.append([r.model, r.n, jump_text(r), percent_estimate(jump_error_estimate(r)), fmt(r.num("equivalent_radius")),
                      percent(r.num("equivalent_radius") / radius - 1), corner0, fmt(r.num("corner_radius")),
-                     fmt(r.num("max_speed_late")), fmt(r.num("capillary_number")), r.row["status"]])
+                     fmt(r.num("max_speed_late")), fmt(r.num("capillary_number")), r.row["status"], flags_text(r)])
     return rows
 
 
@@ -66,7 +75,7 @@ def square_section(runs):
     radius = runs[0].num("radius")
     header = ["model", "particles across", "Δp (mean, t ≥ t_end/2)", "Δp error % ± standard error", "equivalent radius at t_end",
               "equivalent radius error %", "corner radius at t = 0", "corner radius at t_end", "late max abs(v)",
-              "Ca", "status"]
+              "Ca", "status", "flags"]
     return ["### Square droplet", "",
             f"Square of side 0.3 relaxing to the equal-area circle R = 0.3/√π = {fmt(radius)}, "
             f"Δp = σ/R = {fmt(expected_jump(runs[0]))}, μ = {fmt(runs[0].mu)}, t_end = {fmt(runs[0].num('t_final'))}. "
@@ -92,7 +101,8 @@ def oscillation_rows(runs):
     return [[r.model, r.n, fmt(r.mu)] + period_cells(r, "period_deformation")
             + [percent(viscous_period_error(r, r.num("period_deformation")))] + period_cells(r, "period_quarter_com")
             + period_cells(r, "period_x_semi_axis") + [jump_text(r), fmt(r.num("max_speed_late")),
-                                                      fmt(r.num("capillary_number")), r.row["status"]] for r in runs]
+                                                      fmt(r.num("capillary_number")), r.row["status"], flags_text(r)]
+            for r in runs]
 
 
 def reference_cells(run, fit):
@@ -123,7 +133,7 @@ def oscillation_section(runs, fits, title="Oscillating rod", figure="morris_osci
     header = ["model", "particles across", "μ", "T from D", "T from D vs T0 %", "T from D vs viscous reference %",
               "T from quarter-drop x_c",
               "vs T0 %", "T from x semi-axis", "vs T0 %", f"Δp (mean, t ≥ t_end/2; {laplace_label(runs[0])} = {fmt(expected_jump(runs[0]))})",
-              "late max abs(v)", "Ca", "status"]
+              "late max abs(v)", "Ca", "status", "flags"]
     fit_header = ["model", "particles across", "μ", "fitted T = 2π/ω ± uncertainty", "fitted T vs T0 %", "fitted γ",
                   "RMS residual / max abs(D)", "viscous reference (viscous_rod.py)", "fitted T vs reference %",
                   "fitted γ vs reference %", "irrotational estimate γ ≈ 2n²ν/R²"]
@@ -133,7 +143,8 @@ def oscillation_section(runs, fits, title="Oscillating rod", figure="morris_osci
             "(reference/analytic.py). Periods from crossings of the mean (twice the mean crossing spacing; '–' = fewer "
             f"than two crossings) of the deformation moment {deformation}, of the x centre of mass "
             f"of the drop's quarter and of the x semi-axis. Errors against T0 only for μ ≤ {INVISCID_MU_LIMIT:g}: "
-            "with more viscosity the damping lengthens the period.", ""] + table(header, oscillation_rows(runs)) + \
+            f"with more viscosity the damping lengthens the period. Flags: {FLAGS_LEGEND}", ""] + \
+        table(header, oscillation_rows(runs)) + \
         [f"Damped-sinusoid fit A exp(-γ t) cos(ω t + φ) + c to D(t) over t > {FIT_FROM:g} (least squares, initial "
          "guess ω = 2π/T0, γ = 10). The period's uncertainty combines the fit's standard error (from its covariance, "
          "the residuals taken as independent) and, as a systematic part, the difference between the fitted period and "

@@ -1,7 +1,8 @@
 """The estimator module (reports/estimators.py) and the observed order with its uncertainty (reports/convergence.py)
 on synthetic series whose answers are known: an AR(1) series (the standard error of a correlated mean), a damped
 cosine with white noise (the period from the fit and from crossings), a sampled sine (the rule of
-solver/analysis/series_estimates.hpp), and error pairs of known order. Every tolerance is derived in its test from
+solver/analysis/series_estimates.hpp), error pairs of known order, and series made to carry each run flag
+(reports/run_flags.py). Every tolerance is derived in its test from
 the sampling statistics or the discretisation. Run: /usr/bin/python3 -m unittest reports/test_estimators.py
 """
 import math
@@ -14,7 +15,8 @@ from scipy.signal import lfilter
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from convergence import observed_order, order_text  # noqa: E402
-from estimators import Estimate, batch_mean, period_estimate, period_from_crossings, time_mean  # noqa: E402
+from estimators import Estimate, batch_mean, damped_fit, period_estimate, period_from_crossings, time_mean  # noqa: E402
+from run_flags import flags  # noqa: E402
 
 
 def ar1(rng, n, phi):
@@ -129,6 +131,37 @@ class EstimateText(unittest.TestCase):
         self.assertEqual(e.text("+.3g", 100), "+13.3 ± 0.53")
         self.assertEqual(Estimate(1.0).text(), "1")
         self.assertEqual(Estimate(1.0, 0.1, 0.2, "fit only").text(), "1 ± 0.22 (fit only)")
+
+
+class RunFlags(unittest.TestCase):
+    """Each flag on a series made to carry it, and none on a run that settles."""
+    t = np.linspace(0, 2, 401)
+
+    def test_a_settling_run_carries_no_flag(self):
+        self.assertEqual(flags(self.t, 0.05 * np.exp(-self.t) + 0.01, 2.0, "ok", 5.0), [])
+
+    def test_growth_in_the_last_fifth_is_late_growth(self):
+        speed = 0.01 + 0.1 * np.maximum(self.t - 1.6, 0)  # 0.01 in the middle fifth, 0.05 at the end: x5
+        self.assertEqual(len(flags(self.t, speed, 2.0, "ok", 5.0)), 1)
+        self.assertTrue(flags(self.t, speed, 2.0, "ok", 5.0)[0].startswith("late growth (max speed ×5"))
+        self.assertEqual(flags(self.t, 0.01 + 0.01 * np.maximum(self.t - 1.6, 0), 2.0, "ok", 5.0), [])  # x1.4: below 2
+
+    def test_a_blow_up_or_a_speed_beyond_the_capillary_speed_is_unstable(self):
+        self.assertEqual(flags(self.t, np.full_like(self.t, 0.01), 2.0, "blown_up", 5.0), ["unstable (blown up)"])
+        self.assertTrue(flags(self.t, np.full_like(self.t, 6.0), 2.0, "ok", 5.0)[0].startswith("unstable (max speed 6"))
+
+    def test_a_deformation_that_goes_somewhere_and_stays_is_no_oscillation(self):
+        frozen = 0.0015 * (1 - np.exp(-self.t / 0.01))  # locked particles: D rises once and freezes
+        fit = damped_fit(self.t, frozen, 0.33)
+        found = flags(self.t, np.full_like(self.t, 0.01), 2.0, "ok", 5.0, frozen,
+                      (fit.amplitude, fit.damping, fit.period.value) if fit else None)
+        self.assertTrue(found and found[0].startswith("no oscillation"), found)
+        ringing = 0.004 * np.exp(-self.t) * np.sin(2 * math.pi * self.t / 0.33)
+        fit = damped_fit(self.t, ringing, 0.33)
+        mode = (fit.amplitude, fit.damping, fit.period.value)
+        self.assertEqual(flags(self.t, np.full_like(self.t, 0.01), 2.0, "ok", 5.0, ringing, mode), [])
+        # the Morris rod's strongest physical damping (mu = 0.05: gamma 4.9, T 0.40, x7 a period) is not flagged
+        self.assertEqual(flags(self.t, np.full_like(self.t, 0.01), 2.0, "ok", 5.0, ringing, (0.004, 4.9, 0.403)), [])
 
 
 if __name__ == "__main__":
