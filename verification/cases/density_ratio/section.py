@@ -17,10 +17,10 @@ from collections import defaultdict
 import numpy as np
 
 from figures import display_name, finish, plt
-from morris_numbers import (expected_jump, fit_period_error, fmt, inviscid_period, jump_error, jump_error_estimate, percent,
-                            percent_estimate)
+from morris_numbers import (expected_jump, fit_period_error, flags_text, fmt, inviscid_period, jump_error, jump_error_estimate,
+                            percent, percent_estimate)
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
-from morris_tables import order_sentences
+from morris_tables import FLAGS_LEGEND, order_sentences
 from report_layout import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
@@ -85,33 +85,36 @@ def mass_sentences(runs, what):
 
 def static_section(runs, out):
     header = ["model", "formulation", "particles across", "status", f"Δp (σ/R = {fmt(expected_jump(runs[0]))})",
-              "Δp error % ± standard error", "late max abs(v)", "Ca = μ_drop max abs(v) / σ", "steps", "wall s"]
+              "Δp error % ± standard error", "late max abs(v)", "Ca = μ_drop max abs(v) / σ", "flags", "steps", "wall s"]
     rows = [[base_model(r), formulation(r), r.n, status(r), fmt(r.num("pressure_jump")),
              percent_estimate(jump_error_estimate(r)) if r.row["status"] == "ok" else "–", fmt(r.num("max_speed_late"), ".3g"),
-             fmt(r.num("capillary_number"), ".3g"), r.row["steps"], fmt(r.num("wall_seconds"), ".0f")]
+             fmt(r.num("capillary_number"), ".3g"), flags_text(r), r.row["steps"], fmt(r.num("wall_seconds"), ".0f")]
             for r in ordered(runs)]
     plot_static(runs, out / "density_ratio_static.png")
     return ["### Static drop", "",
             f"R = {fmt(runs[0].num('radius'))}, σ = {fmt(runs[0].num('sigma'))}, drop ρ = {fmt(runs[0].rho_in)}, "
             f"μ = {fmt(runs[0].mu)}, t_end = {fmt(max(r.num('t_final') for r in runs))}; Δp is the mean over "
             "t ≥ t_end/2 of the mean EOS pressure inside r < R - support minus outside r > R + support. The largest "
-            "speeds at 1:1000 are the light phase's (its particles carry a thousandth of the mass).", ""] + \
+            "speeds at 1:1000 are the light phase's (its particles carry a thousandth of the mass). "
+            f"Flags: {FLAGS_LEGEND}", ""] + \
         table(header, rows) + ["![static drop](density_ratio_static.png)", ""]
 
 
 def oscillating_section(runs, out):
     header = ["model", "formulation", "particles across", "status", "T from D", "inviscid T0", "T error %",
-              "late max abs(v)", "steps", "wall s"]
+              "fitted T error % ± uncertainty", "late max abs(v)", "flags", "steps", "wall s"]
     rows = [[base_model(r), formulation(r), r.n, status(r), fmt(r.num("period_deformation")), fmt(inviscid_period(r)),
-             percent(period_error(r)) if r.row["status"] == "ok" else "–", fmt(r.num("max_speed_late"), ".3g"),
-             r.row["steps"], fmt(r.num("wall_seconds"), ".0f")] for r in ordered(runs)]
+             percent(period_error(r)) if r.row["status"] == "ok" else "–",
+             percent_estimate(fit_period_error(r)) if r.row["status"] == "ok" else "–", fmt(r.num("max_speed_late"), ".3g"),
+             flags_text(r), r.row["steps"], fmt(r.num("wall_seconds"), ".0f")] for r in ordered(runs)]
     plot_oscillation(runs, out / "density_ratio_oscillation.png")
     return ["### Oscillating drop", "",
             f"R = {fmt(runs[0].num('radius'))}, σ = {fmt(runs[0].num('sigma'))}, drop ρ = {fmt(runs[0].rho_in)}, "
             f"μ = {fmt(runs[0].mu)} (the outer fluid: the same kinematic viscosity), started by the exact mode-2 "
             "potential flow. T0 = 2π / sqrt(6σ / ((ρ_in + ρ_out) R³)) for each run's densities (reference/analytic.py): "
             "the light outer fluid shortens it by sqrt((1 + 1/1000) / 2) = 0.7075. Periods from crossings of the mean of "
-            "the deformation moment D = <(x - xc)²> - <(y - yc)²>.", ""] + \
+            "the deformation moment D = <(x - xc)²> - <(y - yc)²>; the fitted period's uncertainty as in the Morris "
+            f"section (reports/estimators.py). Flags: {FLAGS_LEGEND}", ""] + \
         table(header, rows) + ["![oscillating drop](density_ratio_oscillation.png)", ""]
 
 
