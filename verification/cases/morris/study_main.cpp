@@ -1,6 +1,6 @@
 // The Morris (2000) drop cases over models and resolutions (docs/formulation.md §6.3-6.5):
 //   morris_study CASE OUT_DIR [--quick] [--model NAME] [--kernel K] [--hdx H] [--resolution N] [--mu MU]
-//                [--study NAME]
+//                [--t-end T] [--study NAME]
 // CASE: equilibrium_rod (pressure jump vs sigma/R, parasitic currents; 25/50/100 across, t = 2),
 // square_droplet (final radius and jump vs the equal-area circle; 40/80 across, t = 3),
 // oscillating_rod (periods of the deformation moment, quarter-drop centre and x semi-axis, with the
@@ -14,8 +14,8 @@
 // 1:1000.
 // --quick: the coarsest resolution only, for a fifth of the time (the oscillating rod: all of
 // it). Writes OUT_DIR/CASE_summary.csv (one row per run), OUT_DIR/CASE_series.csv (the samples)
-// and OUT_DIR/provenance.json (reports/SCHEMA.md). --model, --resolution, --mu: only that model, particles across
-// the box, viscosity (instead of the plan's); --kernel, --hdx: instead of the scene's (Morris: quintic, 1.5; 3D: wendland_c2, 1.5);
+// and OUT_DIR/provenance.json (reports/SCHEMA.md). --model, --resolution, --mu, --t-end: only that model, particles
+// across the box, viscosity, end time (instead of the plan's; a gate's run: reports/gate_baselines.py); --kernel, --hdx: instead of the scene's (Morris: quintic, 1.5; 3D: wendland_c2, 1.5);
 // --study: the study name its record gives (default morris_CASE, morris_CASE_quick), so that a
 // study made of these runs (verification/cases/accuracy_cost/section.py) is not read as the Morris study itself.
 #include <cmath>
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   std::filesystem::path out;
   bool quick = false;
   int only_resolution = 0;
-  std::optional<double> only_mu, hdx;  // hdx, kernel: the scene's when not given
+  std::optional<double> only_mu, hdx, t_end;  // hdx, kernel: the scene's when not given
   std::string kernel_choice;
   std::vector<std::string> model_names;
   app.add_option("case", case_name, "the drop case")
@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   app.add_option("--hdx", hdx, "instead of the scene's h/dx")->check(sphst::cli::number_above(0));
   app.add_option("--resolution", only_resolution, "only this many particles across the box")->check(sphst::cli::whole_number_at_least(1, "particles across"));
   app.add_option("--mu", only_mu, "only this viscosity")->check(sphst::cli::number_above(0, true));
+  app.add_option("--t-end", t_end, "this end time instead of the plan's")->check(sphst::cli::number_above(0));
   app.add_option("--study", study, "the study name its record gives");
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   const DropCase drop_case = parse_drop_case(case_name);
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
   Plan plan = plan_for(drop_case, quick);
   if (only_resolution > 0) plan.resolutions = {only_resolution};
   if (only_mu) plan.viscosities = {only_mu};
+  if (t_end) plan.t_end = *t_end;
   for (SurfaceTensionModel model : models)
     for (const Formulation& formulation : plan.formulations)
       for (const std::optional<double>& mu : plan.viscosities)

@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""The drop-case gates' baselines: runs each gate's configuration with morris_study, measures what the gate measures
+with its uncertainty (reports/estimators.py), and writes the bounds the gates read (verification/cases/CASE/gates.csv).
+
+    gate_baselines.py --build BUILD [--out DIR] [--write [--loosen REASON]]
+
+Each row of a gates.csv names a gate, its case, model, resolution (particles across), end time, viscosity (blank:
+the plan's) and measure: `jump`
+(the pressure jump's time mean over the second half against Young-Laplace), `period_viscous` or `period_inviscid`
+(the period of the deformation moment from crossings of its mean, against the exact viscous mode-2 period of a 2D rod,
+reference/viscous_rod.py, or the inviscid linear one). The tool reruns that configuration (the gate's own: same
+sampling, so a gate at the same commit measures the same number) and records
+
+    error        the gate's measure / reference - 1
+    uncertainty  its standard uncertainty: the standard error of the time mean (jump); the standard error of the
+                 crossings' mean spacing and, as systematic, their period's difference from the damped fit's (period)
+    lower, upper the bounds: error within |error| + K x uncertainty of 0 on both sides (K = 3), except a period's lower
+                 bound, 0: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
+                 wrong whatever the resolution (this is what catches a doubled surface tension, 0.71 x the period)
+
+An improvement (a smaller |error|) always passes and, rewritten, tightens the bounds. Without --write the tool prints the
+new bounds beside the stored ones. --write stores them, refusing a looser bound (lower below or upper above the stored
+one) unless --loosen gives the reason, which goes into the file (and belongs in the commit message), and refusing a
+build from an uncommitted tree.
+"""
+import argparse
+import csv
+import io
+import math
+import os
+import pathlib
+import subprocess
+import sys
+
+from cases import CASES_DIR
+from estimators import Estimate, period_from_crossings
+from morris_numbers import damped_fit, expected_jump, inviscid_period, jump_error_estimate, viscous_reference
+from morris_runs import read_runs
+from study_io import read_record
+
+K = 3.0
+COLUMNS = ["gate", "case", "model", "across", "t_end", "mu", "measure", "reference", "error", "uncertainty", "k", "lower",
+           "upper", "commit", "fingerprint"]
+DEFINITION = COLUMNS[:7]  # what a row defines (mu: blank for the plan's); the tool writes the rest
+
+
+def read_gates(path):
+    """(comment lines, rows as dicts) of a gates.csv."""
+    lines = path.read_text().splitlines()
+    comments = [line for line in lines if line.startswith("#")]
+    rows = list(csv.DictReader(line for line in lines if line and not line.startswith("#")))
+    return comments, rows
+
+
+def measure(run, kind):
+    """(reference, the relative error as an Estimate) of the gate's measure on one run."""
+    if kind == "jump":
+        return expected_jump(run), jump_error_estimate(run)
+    reference = viscous_reference(run)[0] if kind == "period_viscous" else inviscid_period(run)
+    crossing = period_from_crossings(run.series["t"], run.series["deformation"])
+    fit = damped_fit(run)
+    spread = abs(fit.period - crossing.value) if fit else math.nan
+    return reference, Estimate(crossing.value / reference - 1, None if crossing.error is None else crossing.error / reference,
+                               spread / reference)
+
+
+def bounds(kind, error):
+    half = abs(error.value) + K * error.uncertainty
+    return (0.0 if kind.startswith("period") else -half), half
+
+
+def run_gate(build, out, row):
+    folder = out / f"{row['gate']}_{row['model']}"
+    command = [str(build / "verification" / "morris_study"), row["case"], str(folder), "--model", row["model"],
+               "--resolution", row["across"], "--t-end", row["t_end"], "--study", "gate_baseline"] + \
+        (["--mu", row["mu"]] if row["mu"] else [])
+    done = subprocess.run(command, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    if done.returncode != 0:
+        sys.exit(f"gate_baselines: {' '.join(command)} failed:\n{done.stdout}{done.stderr}")
+    runs, _ = read_runs([folder], (row["case"],))
+    (run,) = runs.values()
+    return run, read_record(folder)["provenance"]
+
+
+def number(value):
+    return f"{value:.6g}"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--build", type=pathlib.Path, required=True)
+    parser.add_argument("--out", type=pathlib.Path, help="where the runs go (default BUILD/gate_baselines)")
+    parser.add_argument("--write", action="store_true", help="store the new bounds in the gates.csv files")
+    parser.add_argument("--loosen", help="with --write: why a looser bound is right (recorded in the file)")
+    args = parser.parse_args()
+    build = args.build.resolve()
+    out = (args.out or build / "gate_baselines").resolve()
+    refused = []
+    for path in sorted(CASES_DIR.glob("*/gates.csv")):
+        comments, rows = read_gates(path)
+        new_rows = []
+        for row in rows:
+            run, provenance = run_gate(build, out, row)
+            reference, error = measure(run, row["measure"])
+            lower, upper = bounds(row["measure"], error)
+            old = (float(row["lower"]), float(row["upper"])) if row.get("lower") else None
+            looser = old is not None and (lower < old[0] - 1e-12 or upper > old[1] + 1e-12)
+            print(f"{path.parent.name}/{row['gate']} {row['model']}: error {error.text('+.4g', 100, ' %')}, bounds "
+                  f"[{100 * lower:+.3g}, {100 * upper:+.3g}] %" + (f" (stored [{100 * old[0]:+.3g}, {100 * old[1]:+.3g}] %)" if old else "")
+                  + (" LOOSER" if looser else ""), flush=True)
+            if looser and not args.loosen:
+                refused.append(f"{path.parent.name}/{row['gate']} {row['model']}")
+            new_rows.append({**{c: row[c] for c in DEFINITION}, "reference": number(reference), "error": number(error.value),
+                             "uncertainty": number(error.uncertainty), "k": f"{K:g}", "lower": number(lower),
+                             "upper": number(upper), "commit": provenance["git_commit"],
+                             "fingerprint": provenance.get("physics_fingerprint", "")})
+        if not args.write:
+            continue
+        if refused:
+            sys.exit("gate_baselines: not written: looser bounds for " + ", ".join(refused) + " (give --loosen REASON)")
+        dirty = [r["commit"] for r in new_rows if r["commit"].endswith("-dirty")]
+        if dirty:
+            sys.exit(f"gate_baselines: not written: built from an uncommitted tree ({dirty[0]}): commit, rebuild, rerun")
+        kept = [c for c in comments if not c.startswith("# loosened:")]
+        if args.loosen:
+            kept.append(f"# loosened: {args.loosen}")
+        text = io.StringIO()
+        writer = csv.DictWriter(text, COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows(new_rows)
+        path.write_text("\n".join(kept) + "\n" + text.getvalue())
+        print(f"gate_baselines: wrote {path}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
