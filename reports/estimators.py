@@ -92,13 +92,16 @@ def crossings(t, y):
 
 
 def period_from_crossings(t, y):
-    """Twice the mean spacing of the crossings of the mean (the rule of series_estimates.hpp), with the standard
-    error of that mean spacing (None below three crossings); NaN below two crossings."""
+    """Twice the mean spacing of the crossings of the mean (the rule of series_estimates.hpp); NaN below two
+    crossings. Its standard error from the spread of the whole periods c[i+2] - c[i] over the number of independent
+    ones, (crossings - 1) / 2 (None below four crossings): half periods alternate in length when the mean is off the
+    oscillation's centre line (a damped or nonlinear oscillation), which whole periods cancel and the period's
+    estimate does not suffer from."""
     c = crossings(t, y)
     if len(c) < 2:
         return Estimate(math.nan)
-    spacings = np.diff(c)
-    error = 2 * float(np.std(spacings, ddof=1)) / math.sqrt(len(spacings)) if len(spacings) >= 2 else None
+    periods = np.asarray(c[2:]) - np.asarray(c[:-2])
+    error = float(np.std(periods, ddof=1)) / math.sqrt((len(c) - 1) / 2) if len(periods) >= 2 else None
     return Estimate(2 * (c[-1] - c[0]) / (len(c) - 1), error)
 
 

@@ -13,7 +13,7 @@ sampling, so a gate at the same commit measures the same number) and records
 
     error        the gate's measure / reference - 1
     uncertainty  its standard uncertainty: the standard error of the time mean (jump); the standard error of the
-                 crossings' mean spacing and, as systematic, their period's difference from the damped fit's (period)
+                 crossings' period (from its whole periods) and, as systematic, their period's difference from the damped fit's (period)
     lower, upper the bounds: error within |error| + K x uncertainty of 0 on both sides (K = 3), except a period's lower
                  bound, 0: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
                  wrong whatever the resolution (this is what catches a doubled surface tension, 0.71 x the period)

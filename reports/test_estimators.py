@@ -99,6 +99,18 @@ class PeriodFromCrossings(unittest.TestCase):
         self.assertLess(abs(estimate.value - 0.3), 1e-5)
         self.assertLess(estimate.error, 1e-5)  # equal half periods: their spread is interpolation round-off
 
+    def test_over_a_fraction_of_a_period_more_the_crossings_are_biased_and_the_fit_spread_carries_it(self):
+        # 3.33 periods: the samples' mean is off 0, half periods alternate and an odd count of them biases the
+        # crossings' period (+0.9 %, the bias test_analysis.cpp names); the fit is unbiased, and period_estimate
+        # carries the difference as its systematic uncertainty
+        t = np.arange(1000) * 1e-3
+        y = np.sin(2 * math.pi * t / 0.3)
+        crossing = period_from_crossings(t, y)
+        self.assertGreater(crossing.value / 0.3 - 1, 0.005)
+        estimate, fit, _ = period_estimate(t, y, period_guess=0.3)
+        self.assertLess(abs(fit.period.value - 0.3), 1e-6)
+        self.assertAlmostEqual(estimate.systematic, crossing.value - fit.period.value, places=12)
+
     def test_has_no_period_below_two_crossings(self):
         self.assertTrue(math.isnan(period_from_crossings([0, 1, 2, 3], [0, 1, 2, 3]).value))
 
