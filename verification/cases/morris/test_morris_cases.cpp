@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <optional>
 
+#include "drop_gates.hpp"
 #include "morris_case.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -45,48 +47,46 @@ TEST(MorrisCases, PressureJumpIsAveragedOverTheLateSamples) {
   EXPECT_NEAR(mean_pressure_jump(r, 0.5), 4.0, 1e-12);  // samples 5..10: three at 4.1, three at 3.9; the 100s excluded
 }
 
-// The equilibrium rod at 25 particles across (R = 6.25 dx), t = 2, quintic hdx 1.5: the pressure
-// jump is within 20 % of sigma/R = 4. The bound comes from the study's convergence
-// (reports/results/morris/equilibrium_rod): CSF +13 %, +2.8 %, -0.4 % and singularity-free
-// +6.1 %, +2.2 %, -0.15 % at 25, 50, 100 across (both converging to sigma/R), so 20 % is the
-// 25-across error with a margin of half of it; a wrong sign (-4), a factor 2 (8) or a half (2) of the force is off by
-// 50 % or more. The stress form's jump does not converge (4.44, 2.39, 1.49: its instability), so
-// it is held only to running without a blow-up at this resolution.
+// The gates of the three cases: each measures what the study measures, on the study's own run of
+// its configuration (the study's sampling), against the bounds stored in gates.csv
+// (reports/gate_baselines.py: |error| + 3 x its uncertainty on both sides, a period's lower bound
+// 0), and each must fail on the faults it is there to catch, planted here through the scene: the
+// surface tension doubled or halved (a force off by a factor 2: a wrong coefficient, a lost or
+// doubled pair term, the 2D curvature in 3D). A sign flip is not plantable through the scene
+// (sigma > 0 is enforced); it moves the jump and the period further than a halving does.
+const std::filesystem::path gates_file = std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/morris/gates.csv";
+
+// The equilibrium rod at 25 across (R = 6.25 dx), t = 2, quintic hdx 1.5: the pressure jump's time
+// mean over the second half against sigma/R = 4. The stress form's jump does not converge (its
+// instability: -40 %, -63 % at 50, 100 across), so it is held only to running without a blow-up.
 TEST(MorrisCases, EquilibriumRodPressureJumpIsSigmaOverR) {
   for (SurfaceTensionModel model : {SurfaceTensionModel::csf, SurfaceTensionModel::singularity_free, SurfaceTensionModel::stress}) {
-    DropCaseConfig c;
-    c.model = model;
-    c.particles_across = 25;
-    c.t_end = 2.0;
-    const DropCaseResult r = run_drop_case(c);
-    const double jump = mean_pressure_jump(r, 1.0), expected = r.sigma / r.radius;
-    std::printf("%s: pressure jump %.4f (sigma/R %.4f), %ld steps\n", c.label().c_str(), jump, expected, r.steps);
-    EXPECT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
-    if (model != SurfaceTensionModel::stress) {
-      EXPECT_NEAR(jump, expected, 0.2 * expected) << c.label();
-    }
+    const DropCaseConfig c = gate_config(DropCase::equilibrium_rod, model, 25, 2.0);
+    const double jump = gate_jump(c);
+    std::printf("%s: pressure jump %.4f\n", c.label().c_str(), jump);
+    if (model == SurfaceTensionModel::stress) continue;
+    const GateBound bound = gate_bound(gates_file, "rod_jump", surface_tension_model<2>(model).name);
+    EXPECT_TRUE(bound.holds(jump)) << c.label() << ": error " << bound.relative_error(jump) << " outside [" << bound.lower
+                                   << ", " << bound.upper << "]";
   }
 }
 
+TEST(MorrisCases, EquilibriumRodGateCatchesADoubledOrHalvedSurfaceTension) {
+  const DropCaseConfig c = gate_config(DropCase::equilibrium_rod, SurfaceTensionModel::csf, 25, 2.0);
+  const GateBound bound = gate_bound(gates_file, "rod_jump", "csf");
+  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_jump(with_sigma(c, sigma)))) << "sigma " << sigma;
+}
+
 // The square droplet at 40 across (dx = 0.025), t = 0.6 (relaxed: at mu = 0.05 the corners have
-// retracted by then; the jump over [0.3, 0.6] differs from the full study's over [1.5, 3] by
-// 1.3 % for CSF and 3.3 % for the singularity-free form). Against the equal-area
-// circle R = 0.3 / sqrt(pi): (1) the corners have gone: the largest |x - xc| is at most R + dx/2
-// (a disc of particle centres reaches R - dx/2 .. R; the square starts at 0.1945); (2) the
-// equivalent radius sqrt(2 <|x - xc|^2>) is within 3 % of R (the particles keep their area; the
-// study gives -1.3 % and -0.7 % at 40 and 80 across: the lattice's second moment, O(dx)); (3) the
-// jump is within 20 % of sigma/R = 5.908: the study's CSF jumps 6.451, 6.034 at 40, 80 across
-// (t = 3) converge at order 2.1, so the 40-across error estimate is (6.451 - 6.034) x 4/3 =
-// 0.556 (9.4 %); 20 % is twice that (the gate's own CSF error is +10.6 %, SF +6.5 %), and a force
-// off by a factor 2 (or 1/2) moves the jump by 100 % (50 %). The stress form (jump 3.92 at 40 across: its instability) only runs without a blow-up.
+// retracted by then), against the equal-area circle R = 0.3 / sqrt(pi): (1) the corners have gone:
+// the largest |x - xc| is at most R + dx/2 (a disc of particle centres reaches R - dx/2 .. R; the
+// square starts at 0.1945); (2) the equivalent radius sqrt(2 <|x - xc|^2>) is within 3 % of R (the
+// particles keep their area; the study gives -1.3 % and -0.7 % at 40 and 80 across: the lattice's
+// second moment, O(dx)); (3) the jump against sigma/R = 5.908, bounded as the rod's. The stress
+// form only runs without a blow-up.
 TEST(MorrisCases, SquareDropletRelaxesToTheEqualAreaCircle) {
   for (SurfaceTensionModel model : {SurfaceTensionModel::csf, SurfaceTensionModel::singularity_free, SurfaceTensionModel::stress}) {
-    DropCaseConfig c;
-    c.drop_case = DropCase::square_droplet;
-    c.model = model;
-    c.particles_across = 40;
-    c.t_end = 0.6;
-    c.record_every = 4;  // the study's n / 10
+    const DropCaseConfig c = gate_config(DropCase::square_droplet, model, 40, 0.6);
     const DropCaseResult r = run_drop_case(c);
     const double R = 0.3 / std::sqrt(std::numbers::pi), jump = mean_pressure_jump(r, 0.3);
     const DropSample& last = r.samples.back();
@@ -97,38 +97,38 @@ TEST(MorrisCases, SquareDropletRelaxesToTheEqualAreaCircle) {
     if (model == SurfaceTensionModel::stress) continue;
     EXPECT_LE(last.corner_radius, R + 0.5 * r.dx) << c.label();
     EXPECT_NEAR(last.equivalent_radius, R, 0.03 * R) << c.label();
-    EXPECT_NEAR(jump, r.sigma / R, 0.2 * r.sigma / R) << c.label();
+    const GateBound bound = gate_bound(gates_file, "square_jump", surface_tension_model<2>(model).name);
+    EXPECT_NEAR(bound.reference, r.sigma / R, 1e-4) << "the stored reference is this case's sigma/R";
+    EXPECT_TRUE(bound.holds(jump)) << c.label() << ": error " << bound.relative_error(jump);
   }
 }
 
-// The oscillating rod at 50 across (R = 10 dx), mu = 0.005, t = 1 (the study's run, so its period
-// is reproduced exactly; a shorter run's crossings of the mean are biased by the start-up): the period of
-// the deformation moment against the viscous mode-2 period T = 0.344028 of a rod in an equal fluid
-// at nu = 0.005 (reference/viscous_rod.py: viscous_rod_mode(2, 1, 1, 0.005, 0.2), tested there;
-// the inviscid 0.3245 is 6 % shorter). The study's CSF periods 0.3733, 0.3557 at 50, 100 across
-// are +8.5 %, +3.4 %: order 1.3, so the 50-across error estimate is
-// (0.3733 - 0.3557) x 2^1.3 / (2^1.3 - 1) = 0.030 (8.6 %). Bound: 15 %, 1.75 times that; a force
-// off by a factor 2 or 1/2 scales the period by 0.71 or 1.41, from the measured +8.5 % to -23 % or
-// +53 %, both beyond it.
-// CSF only: the singularity-free period is +17.9 % at 50 across, the stress form's +34 % (its
-// instability); they are gated by the rod and square cases.
-TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
-  const double viscous_period = 0.344028;
-  DropCaseConfig c;
-  c.drop_case = DropCase::oscillating_rod;
-  c.model = SurfaceTensionModel::csf;
-  c.particles_across = 50;
-  c.t_end = 1.0;
-  c.record_every = 5;  // the study's n / 10
-  const DropCaseResult r = run_drop_case(c);
-  ASSERT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
-  const auto period = sample_period(r, &DropSample::deformation);
-  ASSERT_TRUE(period) << c.label() << ": no oscillation of the deformation moment";
-  std::printf("%s: period %.4f (viscous reference %.4f, %+.1f %%)\n", c.label().c_str(), *period, viscous_period,
-              100 * (*period / viscous_period - 1));
-  EXPECT_NEAR(*period, viscous_period, 0.15 * viscous_period);
+TEST(MorrisCases, SquareDropletGateCatchesADoubledOrHalvedSurfaceTension) {
+  const DropCaseConfig c = gate_config(DropCase::square_droplet, SurfaceTensionModel::csf, 40, 0.6);
+  const GateBound bound = gate_bound(gates_file, "square_jump", "csf");
+  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_jump(with_sigma(c, sigma)))) << "sigma " << sigma;
 }
 
+// The oscillating rod at 50 across (R = 10 dx), mu = 0.005, t = 1 (the study's run): the period of
+// the deformation moment from crossings of its mean against the exact viscous mode-2 period
+// T = 0.344028 of a rod in an equal fluid at nu = 0.005 (reference/viscous_rod.py; the inviscid
+// 0.3245 is 6 % shorter). CSF only: the singularity-free and stress periods (+17.9 %, +34 % at 50
+// across) are gated by the rod and square jumps.
+TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
+  const DropCaseConfig c = gate_config(DropCase::oscillating_rod, SurfaceTensionModel::csf, 50, 1.0);
+  const double period = gate_period(c);
+  const GateBound bound = gate_bound(gates_file, "rod_period", "csf");
+  std::printf("%s: period %.4f (viscous reference %.4f, %+.1f %%)\n", c.label().c_str(), period, bound.reference,
+              100 * bound.relative_error(period));
+  EXPECT_NEAR(bound.reference, 0.344028, 1e-6);
+  EXPECT_TRUE(bound.holds(period)) << c.label() << ": error " << bound.relative_error(period);
+}
+
+TEST(MorrisCases, OscillatingRodGateCatchesADoubledOrHalvedSurfaceTension) {
+  const DropCaseConfig c = gate_config(DropCase::oscillating_rod, SurfaceTensionModel::csf, 50, 1.0);
+  const GateBound bound = gate_bound(gates_file, "rod_period", "csf");
+  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_period(with_sigma(c, sigma)))) << "sigma " << sigma;
+}
 
 }  // namespace
 }  // namespace sphst::morris_cases
