@@ -34,12 +34,11 @@ if(TARGET sphst_f32)
   add_test(NAME e2e.flat_interface_f32.output COMMAND check_run_output ${E2E_DIR}/flat_interface_f32)
   set_tests_properties(e2e.flat_interface_f32.output PROPERTIES LABELS e2e FIXTURES_REQUIRED flat_interface_f32)
 endif()
-# The remedy scene of the static-interface study runs (CSF: momentum not conserved by
-# construction, so only the run itself; its KE is gated by test_static_interface_gate).
-add_test(NAME e2e.static_interface_csf_mu001.run
-         COMMAND sphst run ${PROJECT_SOURCE_DIR}/verification/cases/static_interface/static_flat_interface_csf_mu001.toml --out
-                 ${E2E_DIR}/static_interface_csf_mu001 --overwrite --threads 2 --set time.t_end=0.01)
-set_tests_properties(e2e.static_interface_csf_mu001.run PROPERTIES LABELS e2e)
+# The remedy scene of the static-interface study, checked as a whole but for momentum (CSF is not
+# pairwise antisymmetric: check_run_output leaves its momentum out); its KE is gated by
+# test_static_interface_gate.
+sphst_run_e2e(static_interface_csf_mu001 ${PROJECT_SOURCE_DIR}/verification/cases/static_interface/static_flat_interface_csf_mu001.toml ""
+              --set time.t_end=0.01)
 sphst_run_e2e(sphere_3d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/sphere_3d.toml "")
 # A dilute cloud whose particles are farther apart than the kernel support: free motion.
 sphst_run_e2e(csv_cloud_2d ${CMAKE_CURRENT_SOURCE_DIR}/end_to_end/csv_cloud_2d.toml --free-motion)

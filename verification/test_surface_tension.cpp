@@ -149,6 +149,12 @@ TEST(SurfaceTensionRegistry, BuiltInModelsAreRegisteredUnderTheirNames) {
   EXPECT_STREQ(surface_tension_model<3>(SurfaceTensionModel::stress).name, "stress");
   EXPECT_STREQ(surface_tension_model<2>(SurfaceTensionModel::singularity_free).name, "singularity_free");
   EXPECT_EQ(surface_tension_model_named("stress"), SurfaceTensionModel::stress);
+  // Only the stress form is pairwise antisymmetric (StressFormConservesMomentumToRoundOff holds it to
+  // round-off; CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce measures the others' drift).
+  EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::stress).pairwise_antisymmetric);
+  EXPECT_TRUE(surface_tension_model<3>(SurfaceTensionModel::stress).pairwise_antisymmetric);
+  EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::csf).pairwise_antisymmetric);
+  EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::singularity_free).pairwise_antisymmetric);
   EXPECT_THROW(surface_tension_model<2>(SurfaceTensionModel::none), std::invalid_argument);
   try {
     surface_tension_model_named("brackbill");

@@ -23,7 +23,7 @@ template <int Dim>
 std::span<const SurfaceTensionModelEntry<Dim>> registry() {
   static const SurfaceTensionModelEntry<Dim> models[] = {
       {"csf", add_csf_acceleration<Dim>, nullptr},
-      {"stress", add_stress_acceleration<Dim>, nullptr},
+      {"stress", add_stress_acceleration<Dim>, nullptr, true},
       {"singularity_free", add_singularity_free_acceleration<Dim>, singularity_free_force_pressure<Dim>},
   };
   return models;

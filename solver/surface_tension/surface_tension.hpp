@@ -35,12 +35,14 @@ struct SurfaceTensionInputs {
 // acceleration; force_pressure (null for models that leave the pressure alone) replaces each
 // owned particle's entry of `pressure`, which holds p on entry, by its p* computed from that
 // entry: with three or more phases both are called once per phase (surface_tension/phase_wise.hpp)
-// and their terms add up.
+// and their terms add up. pairwise_antisymmetric: its force is a sum of pair terms f_ab = -f_ba,
+// so it conserves total momentum to round-off (what check_run_output and the conservation tests hold it to).
 template <int Dim>
 struct SurfaceTensionModelEntry {
   const char* name;
   void (*add_acceleration)(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration);
   void (*force_pressure)(const SurfaceTensionInputs<Dim>& in, std::span<Real> pressure);
+  bool pairwise_antisymmetric = false;
 };
 
 // The entry for a model (throws std::invalid_argument for none).

@@ -1,7 +1,9 @@
 // Checks the output folder of a run as a whole, for any 2D or 3D scene: the file contract
 // (names, columns, arrays, ids, provenance, a self-contained scene.toml), the invariants of
 // every scene without walls or body forces (mass exact, total momentum conserved to round-off
-// by the pairwise-antisymmetric forces), and with --free-motion the physics of a scene whose
+// by the pairwise-antisymmetric forces, unless its surface-tension model is not antisymmetric:
+// CSF and the singularity-free form, whose momentum drifts by their net force), and with
+// --free-motion the physics of a scene whose
 // particles never meet (velocities unchanged, x(t) = x(0) + v t with periodic wrap, kinetic
 // energy constant); the scene's [output] fields are in every particle file.
 // Usage: check_run_output DIR [--free-motion]. Exit code 0 when every check holds.
@@ -25,6 +27,7 @@
 
 #include "scene/scene_config.hpp"
 #include "scene/scene_document.hpp"
+#include "surface_tension/surface_tension.hpp"
 
 namespace {
 
@@ -149,10 +152,13 @@ int main(int argc, char** argv) {
   double max_speed = 0;
   for (const auto& row : rows) max_speed = std::max(max_speed, row[9]);
   const double momentum_scale = rows[0][8] * max_speed;
+  const sphst::SurfaceTensionModel model = scene.physics.surface_tension.model;
+  const bool momentum_conserved =  // the registry's property of the model, the same in 2D and 3D
+      model == sphst::SurfaceTensionModel::none || sphst::surface_tension_model<2>(model).pairwise_antisymmetric;
   for (const auto& row : rows) {
     check(std::abs(row[8] - rows[0][8]) <= n_eps * rows[0][8], "mass unchanged");
     for (int k : {4, 5, 6})
-      check(std::abs(row[k] - rows[0][k]) <= 2 * static_cast<double>(steps + 1) * n_eps * momentum_scale,
+      check(!momentum_conserved || std::abs(row[k] - rows[0][k]) <= 2 * static_cast<double>(steps + 1) * n_eps * momentum_scale,
             "momentum conserved to round-off");
     if (!free_motion) continue;
     check(std::abs(row[3] - rows[0][3]) <= n_eps * rows[0][3], "kinetic energy unchanged by free motion");
