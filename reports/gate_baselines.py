@@ -5,17 +5,19 @@ with its uncertainty (reports/estimators.py), and writes the bounds the gates re
     gate_baselines.py --build BUILD [--out DIR] [--write [--loosen REASON]]
 
 Each row of a gates.csv names a gate, its case, model, resolution (particles across), end time, viscosity (blank:
-the plan's) and measure: `jump`
-(the pressure jump's time mean over the second half against Young-Laplace), `period_viscous` or `period_inviscid`
-(the period of the deformation moment from crossings of its mean, against the exact viscous mode-2 period of a 2D rod,
-reference/viscous_rod.py, or the inviscid linear one). The tool reruns that configuration (the gate's own: same
-sampling, so a gate at the same commit measures the same number) and records
+the plan's) and measure: `jump` (the pressure jump's time mean over the second half against Young-Laplace),
+`period_viscous` or `period_inviscid` (the period of the deformation moment from crossings of its mean, against the
+exact viscous mode-2 period of a 2D rod, reference/viscous_rod.py, or the inviscid linear one), both on a
+morris_study run; `angles` (the three-phase lens: the largest relative error of its six triple-point angles against
+the Neumann triangle's, on a three_phase_study run with the equal coefficients). The tool reruns that configuration
+(the gate's own: same sampling, so a gate at the same commit measures the same number) and records
 
     error        the gate's measure / reference - 1
     uncertainty  its standard uncertainty: the standard error of the time mean (jump); the standard error of the
-                 crossings' period (from its whole periods) and, as systematic, their period's difference from the damped fit's (period)
-    lower, upper the bounds: error within |error| + K x uncertainty of 0 on both sides (K = 3), except a period's lower
-                 bound, 0: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
+                 crossings' period (from its whole periods) and, as systematic, their period's difference from the damped fit's (period);
+                 the angle measurement's resolution 2 dx / R_min over sqrt 3, a uniform error's standard deviation (angles)
+    lower, upper the bounds: error within |error| + K x uncertainty of 0 on both sides (K = 3), except the lower bound
+                 0 of the angles (the largest of absolute errors) and of a period: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
                  wrong whatever the resolution (this is what catches a doubled surface tension, 0.71 x the period)
 
 An improvement (a smaller |error|) always passes and, rewritten, tightens the bounds. Without --write the tool prints the
@@ -36,7 +38,7 @@ from cases import CASES_DIR
 from estimators import Estimate, period_from_crossings
 from morris_numbers import damped_fit, expected_jump, inviscid_period, jump_error_estimate, viscous_reference
 from morris_runs import read_runs
-from study_io import read_record
+from study_io import read_record, read_rows
 
 K = 3.0
 COLUMNS = ["gate", "case", "model", "across", "t_end", "mu", "measure", "reference", "error", "uncertainty", "k", "lower",
@@ -64,22 +66,39 @@ def measure(run, kind):
                                spread / reference)
 
 
+def lens_measure(row):
+    """(reference, the largest relative angle error as an Estimate) of a three_phase_study summary row."""
+    errors = [abs(float(row[f"{side}_{k}_deg"]) / float(row[f"neumann_{k}_deg"]) - 1) for side in ("left", "right") for k in range(3)]
+    resolution = 2 * float(row["dx"]) / min(float(row["r_02"]), float(row["r_12"]))  # radians
+    worst = max(range(3), key=lambda k: max(errors[k], errors[3 + k]))
+    return float(row["neumann_0_deg"]), Estimate(max(errors), resolution / math.sqrt(3) / math.radians(float(row[f"neumann_{worst}_deg"])))
+
+
 def bounds(kind, error):
     half = abs(error.value) + K * error.uncertainty
-    return (0.0 if kind.startswith("period") else -half), half
+    return (0.0 if kind.startswith("period") or kind == "angles" else -half), half
 
 
 def run_gate(build, out, row):
+    """(reference, error Estimate, provenance) of one gate's configuration, run anew."""
     folder = out / f"{row['gate']}_{row['model']}"
-    command = [str(build / "verification" / "morris_study"), row["case"], str(folder), "--model", row["model"],
-               "--resolution", row["across"], "--t-end", row["t_end"], "--study", "gate_baseline"] + \
-        (["--mu", row["mu"]] if row["mu"] else [])
+    if row["case"] == "three_phase":
+        command = [str(build / "verification" / "three_phase_study"), str(folder), "--model", row["model"], "--resolution",
+                   row["across"], "--sigmas", "equal", "--t-end", row["t_end"]]
+    else:
+        command = [str(build / "verification" / "morris_study"), row["case"], str(folder), "--model", row["model"],
+                   "--resolution", row["across"], "--t-end", row["t_end"], "--study", "gate_baseline"] + \
+            (["--mu", row["mu"]] if row["mu"] else [])
     done = subprocess.run(command, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     if done.returncode != 0:
         sys.exit(f"gate_baselines: {' '.join(command)} failed:\n{done.stdout}{done.stderr}")
+    provenance = read_record(folder)["provenance"]
+    if row["case"] == "three_phase":
+        (summary,) = read_rows(folder / "neumann_lens_summary.csv")
+        return (*lens_measure(summary), provenance)
     runs, _ = read_runs([folder], (row["case"],))
     (run,) = runs.values()
-    return run, read_record(folder)["provenance"]
+    return (*measure(run, row["measure"]), provenance)
 
 
 def number(value):
@@ -100,8 +119,7 @@ def main():
         comments, rows = read_gates(path)
         new_rows = []
         for row in rows:
-            run, provenance = run_gate(build, out, row)
-            reference, error = measure(run, row["measure"])
+            reference, error, provenance = run_gate(build, out, row)
             lower, upper = bounds(row["measure"], error)
             old = (float(row["lower"]), float(row["upper"])) if row.get("lower") else None
             looser = old is not None and (lower < old[0] - 1e-12 or upper > old[1] + 1e-12)

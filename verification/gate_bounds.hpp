@@ -1,6 +1,7 @@
 // A gate's bounds as its case folder stores them (CASE/gates.csv, written by reports/gate_baselines.py
 // from a run of the gate's configuration): the reference value the gate measures against and the
-// bounds on measured / reference - 1. Lines starting with '#' are the file's provenance and margin
+// bounds on its relative error, measured / reference - 1 (or, for a gate over several values such
+// as a lens's angles, the largest of their relative errors: error_holds). Lines starting with '#' are the file's provenance and margin
 // rule; the first other line names the columns.
 #pragma once
 
@@ -20,10 +21,8 @@ struct GateBound {
   std::string commit;               // the commit the baseline run was made at
 
   double relative_error(double measured) const { return measured / reference - 1; }
-  bool holds(double measured) const {
-    const double e = relative_error(measured);
-    return std::isfinite(e) && e >= lower && e <= upper;
-  }
+  bool error_holds(double e) const { return std::isfinite(e) && e >= lower && e <= upper; }
+  bool holds(double measured) const { return error_holds(relative_error(measured)); }
 };
 
 inline std::vector<std::string> split_csv_line(const std::string& line) {
