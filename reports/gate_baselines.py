@@ -120,9 +120,9 @@ def main():
         new_rows = []
         for row in rows:
             reference, error, provenance = run_gate(build, out, row)
-            lower, upper = bounds(row["measure"], error)
+            lower, upper = (float(number(b)) for b in bounds(row["measure"], error))  # as stored: 6 digits
             old = (float(row["lower"]), float(row["upper"])) if row.get("lower") else None
-            looser = old is not None and (lower < old[0] - 1e-12 or upper > old[1] + 1e-12)
+            looser = old is not None and (lower < old[0] or upper > old[1])
             print(f"{path.parent.name}/{row['gate']} {row['model']}: error {error.text('+.4g', 100, ' %')}, bounds "
                   f"[{100 * lower:+.3g}, {100 * upper:+.3g}] %" + (f" (stored [{100 * old[0]:+.3g}, {100 * old[1]:+.3g}] %)" if old else "")
                   + (" LOOSER" if looser else ""), flush=True)
