@@ -2,23 +2,30 @@
 // verification/cases/three_phase/neumann_lens.toml (equal coefficients, every angle 120 deg) with CSF at 50
 // particles across, run to t = 0.5 (8.6 capillary times sqrt(rho R^3 / sigma) of the initial disc;
 // the spreading lens's kinetic energy peaks at t = 0.05 and is below 2 % of the peak at t = 0.5,
-// reports/results/three_phase), then measured.
+// reports/results/three_phase), then measured: the largest relative error of the six angles at the
+// two triple points against the Neumann triangle's, bounded by gates.csv (reports/gate_baselines.py:
+// the error plus 3 x the measurement's resolution 2 dx / R_min over sqrt 3, a uniform error's
+// standard deviation: the interface points locate an interface to within dx, the triple point
+// moves by up to dx along each arc, turning its tangent by dx / R).
 //
-// The bound on each angle, derived from the measurement's resolution: the interface points are
-// midpoints of particle pairs across an interface, so they locate it to within one particle
-// spacing dx, and the triple point (where the fitted arcs meet) is located along each arc to
-// within dx; a shift dx along an arc of radius R turns its tangent by dx / R. An angle is the
-// difference of two tangents, so |theta - theta_Neumann| <= 2 dx / R_min, R_min the smaller fitted
-// radius (here dx = 0.02 and, for the 120-deg lens with the initial disc's area, two segments of
-// half-angle 60 deg, A = 2 R^2 (pi/3 - sin 60 cos 60) = 1.228 R^2 = pi 0.15^2, so R = 0.24: about
-// 10 deg). The measured area between the arcs, for the same reason, is within dx/2 times the lens
-// perimeter P of the initial disc's area (the flow conserves the lens's volume; the arcs' area is
-// the measurement): |A - pi R0^2| <= P dx / 2.
+// What the gate guards is the phase-wise decomposition of the coefficients at this resolution:
+// fed the unequal coefficients (sigma_02 = sigma_12 = 0.7: a wrong ratio), the lens's angles
+// move by up to 30 deg and the gate fails (the planted-fault test below). It does not show
+// convergence: the angle error at 50 across (3.5 deg) is smaller than at 100 and 150 across, where
+// the lens settles 9-13 deg from 120 (reports/results/three_phase: a converged departure the
+// geometry issue investigates). A common scale of all three coefficients leaves the angles as they
+// are; the drop-case gates catch that. The measured area between the arcs, for the measurement's
+// same resolution, is within dx/2 times the lens perimeter P of the initial disc's area (the flow
+// conserves the lens's volume; the arcs' area is the measurement): |A - pi R0^2| <= P dx / 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <numbers>
 
+#include "gate_bounds.hpp"
 #include "neumann_lens_case.hpp"
 
 namespace sphst::three_phase {
@@ -38,27 +45,44 @@ TEST(NeumannTriangle, ExactAnglesFromTheLawOfCosines) {
   EXPECT_NEAR(0.6 / std::sin(asym[0]), 1.0 / std::sin(asym[2]), 1e-12);
 }
 
-TEST(NeumannTriangleGate, EqualCoefficientsCsf50) {
+const std::filesystem::path gates_file = std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/three_phase/gates.csv";
+
+// The largest relative error of the six angles at the two triple points against `neumann`.
+double largest_angle_error(const LensShape& s, const std::array<double, 3>& neumann) {
+  double worst = 0;
+  for (std::size_t side = 0; side < 2; ++side)
+    for (std::size_t k = 0; k < 3; ++k) worst = std::max(worst, std::abs(s.angles[side][k] / neumann[k] - 1));
+  return worst;
+}
+
+LensResult gate_run(SigmaSet sigmas) {
   LensConfig c;
   c.model = SurfaceTensionModel::csf;
-  c.sigmas = SigmaSet::equal;
+  c.sigmas = sigmas;
   c.resolution = 50;
   c.t_end = 0.5;
-  const LensResult r = run_lens(c);
+  return run_lens(c);
+}
+
+TEST(NeumannTriangleGate, EqualCoefficientsCsf50) {
+  const LensResult r = gate_run(SigmaSet::equal);
   ASSERT_FALSE(r.blown_up) << r.blow_up_reason;
   const LensShape& s = r.shape;
   ASSERT_TRUE(s.valid) << "no lens: the fitted arcs do not intersect";
-  const double r_min = std::min(s.arc_02.radius, s.arc_12.radius);
-  const double bound = 2 * r.dx / r_min;
-  for (std::size_t side = 0; side < 2; ++side)
-    for (std::size_t k = 0; k < 3; ++k)
-      EXPECT_NEAR(s.angles[side][k], r.neumann[k], bound)
-          << (side ? "right" : "left") << " triple point, angle inside phase " << k << ": " << s.angles[side][k] * deg
-          << " deg vs " << r.neumann[k] * deg << " +- " << bound * deg;
+  const cases::GateBound bound = cases::gate_bound(gates_file, "lens_angles", "csf");
+  const double error = largest_angle_error(s, r.neumann);
+  std::printf("lens angles left %.3f %.3f %.3f deg: largest error %.2f %% (bound %.2f %%)\n", s.angles[0][0] * deg,
+              s.angles[0][1] * deg, s.angles[0][2] * deg, 100 * error, 100 * bound.upper);
+  EXPECT_TRUE(bound.error_holds(error)) << "largest angle error " << error << " outside [" << bound.lower << ", " << bound.upper << "]";
   EXPECT_NEAR(s.area, r.initial_area, s.perimeter * r.dx / 2) << "lens area from the arcs";
-  RecordProperty("angles_left_deg", std::to_string(s.angles[0][0] * deg) + " " + std::to_string(s.angles[0][1] * deg) + " " +
-                                        std::to_string(s.angles[0][2] * deg));
   RecordProperty("wall_seconds", std::to_string(r.wall_seconds));
+}
+
+TEST(NeumannTriangleGate, CatchesAWrongCoefficientRatio) {
+  const LensResult r = gate_run(SigmaSet::unequal);  // the decomposition fed sigma_02 = sigma_12 = 0.7 instead of 1
+  ASSERT_TRUE(r.shape.valid);
+  const cases::GateBound bound = cases::gate_bound(gates_file, "lens_angles", "csf");
+  EXPECT_FALSE(bound.error_holds(largest_angle_error(r.shape, neumann_angles(1, 1, 1))));
 }
 
 }  // namespace
