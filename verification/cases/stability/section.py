@@ -28,7 +28,8 @@ AXES = {  # the study's axes in table order: (title, what the value is)
 DT_AXES = ("dt_capillary_bound", "dt_sound_bound")
 STATUS_ORDER = ("stable", "degraded", "blown_up")
 STATUS_COLOURS = {"stable": "#4daf4a", "degraded": "#ff9f1c", "blown_up": "#d7191c"}
-REASON_WORDS = {"ke_growth": "KE growth", "crossed": "particles across the interface", "widened": "interface widened"}
+REASON_WORDS = {"ke_growth": "KE growth", "crossed": "particles across the interface", "widened": "interface widened",
+                "inaccurate": "Δp more than 25 % off"}
 
 
 def number(text):
@@ -225,10 +226,11 @@ def map_section(rows, record):
            "sound speed), with the step, the time and the reason; *degraded* when it reached the end but its kinetic "
            "energy over the second half of the run peaked more than 10 times above its peak over the first half "
            "(start-up transient included), a particle ended more than 1.5 dx on the wrong side of the drop's "
-           "equal-area circle, or the rms width of the colour transition grew by more than dx / 2; *stable* "
-           "otherwise, shown with the error of its pressure jump (mean over the second half) against sigma / R and its "
-           "capillary number Ca = mu max|v| / sigma (second half): the verdict judges growth within a run, not the "
-           "size of a steady parasitic flow, which Ca shows. "
+           "equal-area circle, the rms width of the colour transition grew by more than dx / 2, or its pressure jump "
+           "(mean over the second half) is more than 25 % off sigma / R (over twice the base case's own error at 25 "
+           "across, 6-11 %: a run gone wrong, not a coarse one); *stable* otherwise, shown with the error of its "
+           "pressure jump against sigma / R and its capillary number Ca = mu max|v| / sigma (second half): the verdict "
+           "judges growth and a wrong jump, not the size of a steady parasitic flow, which Ca shows. "
            "The dt axes use a fixed dt, k times the capillary limit at t = 0, with `allow_unstable_dt`, in two "
            "settings chosen so that the capillary and sound limits separate (docs/formulation.md §5): there dt is also "
            "given as a multiple of the sound and viscous limits.", ""]

@@ -1,6 +1,7 @@
 #include "stability_verdict.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sphst::stability {
 
@@ -15,7 +16,7 @@ const char* status_name(Status status) {
 
 std::string Verdict::reasons() const {
   std::string text;
-  for (auto [holds, name] : {std::pair{ke_growth, "ke_growth"}, {crossed, "crossed"}, {widened, "widened"}})
+  for (auto [holds, name] : {std::pair{ke_growth, "ke_growth"}, {crossed, "crossed"}, {widened, "widened"}, {inaccurate, "inaccurate"}})
     if (holds) text += std::string(text.empty() ? "" : ";") + name;
   return text;
 }
@@ -43,7 +44,8 @@ Verdict judge(const morris_cases::DropCaseResult& run) {
   v.ke_growth = v.ke_late_max > ke_growth_factor * v.ke_early_max;
   v.crossed = v.crossed_final > first.crossed;
   v.widened = v.width_final - v.width_initial > widening_dx * run.dx;
-  if (v.ke_growth || v.crossed || v.widened) v.status = Status::degraded;
+  v.inaccurate = std::abs(v.pressure_jump_error) > jump_error_limit;  // false for NaN (no jump to judge)
+  if (v.ke_growth || v.crossed || v.widened || v.inaccurate) v.status = Status::degraded;
   return v;
 }
 

@@ -100,6 +100,19 @@ TEST(StabilityVerdict, WideningTransitionDegrades) {
   EXPECT_EQ(v.status, Status::stable) << v.reasons();
 }
 
+TEST(StabilityVerdict, AJumpFarOffSigmaOverRDegrades) {
+  DropCaseResult run = steady_run();
+  for (DropSample& s : run.samples) s.pressure_jump = 4 * (1 - 0.33);  // the -33 % the map once called stable
+  Verdict v = judge(run);
+  EXPECT_EQ(v.status, Status::degraded);
+  EXPECT_TRUE(v.inaccurate);
+  EXPECT_EQ(v.reasons(), "inaccurate");
+  for (DropSample& s : run.samples) s.pressure_jump = 4 * (1 + 0.2);  // within the limit: coarse, not wrong
+  EXPECT_EQ(judge(run).status, Status::stable);
+  for (DropSample& s : run.samples) s.pressure_jump = NAN;  // no particle inside R - support: not judged
+  EXPECT_EQ(judge(run).status, Status::stable);
+}
+
 TEST(StabilityVerdict, BlowUpOverridesEverything) {
   DropCaseResult run = steady_run();
   run.blown_up = true;
@@ -129,20 +142,27 @@ Cell capillary_bound_cell(double k, SurfaceTensionModel model) {
 
 class StabilityBaseCase : public ::testing::TestWithParam<SurfaceTensionModel> {};
 
-TEST_P(StabilityBaseCase, IsStableOverAShortRun) {
-  const Cell cell = short_cell(Axis::sigma, 1, GetParam());  // sigma = 1: the base case
-  ASSERT_EQ(cell.sigma, 1);
-  ASSERT_EQ(cell.sound_speed, 20);
-  ASSERT_FALSE(cell.dt_over_capillary);
-  const DropCaseResult run = morris_cases::run_drop_case(drop_case_config(cell));
+// The base case (sigma = 1, c = 20, automatic dt) over the map's whole run, t = 10 (a run to t = 0.5
+// called every model stable, the stored map of an earlier commit found the singularity-free and
+// stress forms degraded by t = 10). Measured at this commit: CSF and the singularity-free form
+// stable (jump errors +10.5 %, +9.7 %: within the verdict's 25 %), the stress form degraded
+// (particles across the interface, the transition widened) without a blow-up. The gate holds CSF
+// and the singularity-free form to stable and the stress form to running to t = 10.
+TEST_P(StabilityBaseCase, RunsTheMapsBaseCaseToItsEnd) {
+  Cell whole;
+  for (const Cell& c : map_cells(false, {GetParam()}, {Axis::sigma}))
+    if (c.value == 1) whole = c;  // sigma = 1: the base case, to the map's own t_end
+  ASSERT_EQ(whole.sigma, 1);
+  ASSERT_EQ(whole.sound_speed, 20);
+  ASSERT_FALSE(whole.dt_over_capillary);
+  const DropCaseResult run = morris_cases::run_drop_case(drop_case_config(whole));
   const Verdict v = judge(run);
-  EXPECT_EQ(v.status, Status::stable) << v.reasons() << run.blow_up_reason;
+  std::printf("%s to t = %g: %s %s, jump error %+.1f %%\n", surface_tension_model<2>(GetParam()).name, whole.t_end,
+              status_name(v.status), v.reasons().c_str(), 100 * v.pressure_jump_error);
+  EXPECT_NE(v.status, Status::blown_up) << run.blow_up_reason;
   EXPECT_FALSE(run.fixed_dt);
-  EXPECT_DOUBLE_EQ(run.samples.back().t, short_t_end);
-  // Accuracy is not this gate's business (reports/results/morris has it), but a stable base
-  // case has the Laplace jump's sign and order: within a factor two of sigma / R.
-  EXPECT_GT(v.pressure_jump, 0.5 * run.sigma / run.radius);
-  EXPECT_LT(v.pressure_jump, 2 * run.sigma / run.radius);
+  EXPECT_DOUBLE_EQ(run.samples.back().t, whole.t_end);
+  if (GetParam() != SurfaceTensionModel::stress) EXPECT_EQ(v.status, Status::stable) << v.reasons();
 }
 
 // The blow-up a corner must end in: detected, with its step, time, particle and reason.
@@ -155,40 +175,26 @@ void expect_reported_blow_up(const DropCaseResult& run, double t_end) {
   EXPECT_FALSE(run.blow_up_reason.empty());
 }
 
-TEST_P(StabilityBaseCase, EightTimesTheCapillaryLimitIsNeverStableWhereTheSoundLimitBinds) {
-  // The sound-bound dt axis (sigma = 0.1, c = 20): dt = 8 x the capillary limit is 50 x the sound limit.
-  const Cell cell = short_cell(Axis::dt_sound_bound, 8, GetParam());
-  const DropCaseResult run = morris_cases::run_drop_case(drop_case_config(cell));
-  ASSERT_TRUE(run.fixed_dt);
-  ASSERT_STREQ(run.initial_limits[3].name, "capillary");
-  EXPECT_NEAR(*run.fixed_dt / run.initial_limits[3].dt, 8, 1e-9);
-  const Verdict v = judge(run);
-  EXPECT_NE(v.status, Status::stable) << "dt = 8 x the capillary limit ran " << run.steps << " steps to t = "
-                                      << run.samples.back().t << " unnoticed";
-  if (run.blown_up) expect_reported_blow_up(run, short_t_end);
-  else EXPECT_FALSE(v.reasons().empty());
-}
-
-// The capillary-bound dt axis (sigma = 10, c = 20): dt = 8 x the capillary limit (4.9 x the sound
-// limit). Measured: the singularity-free form blows up; CSF and the stress form run to t = 0.5
-// unharmed (the 0.25 safety factor of the capillary limit, and the viscous damping of the shortest
-// capillary waves), and only the map's long runs (t = 10) find them degraded (particles across,
-// interface widened). A short run judged stable must then not be garbage: it must reproduce the run at the
-// capillary limit (k = 1, within every limit) to within what a time step may change: the pressure
-// jump within 0.1 sigma / R (less than the base case's own spatial error at 25 across, 7-12 %), the
-// late kinetic energy within the factor the verdict allows a steady flow (ke_growth_factor).
-TEST_P(StabilityBaseCase, EightTimesTheCapillaryLimitIsBlownUpDegradedOrAsTheRunWithinTheLimit) {
-  const DropCaseResult run = morris_cases::run_drop_case(drop_case_config(capillary_bound_cell(8, GetParam())));
-  ASSERT_TRUE(run.fixed_dt);
-  EXPECT_NEAR(*run.fixed_dt / run.initial_limits[3].dt, 8, 1e-9);
-  const Verdict v = judge(run);
-  if (run.blown_up) expect_reported_blow_up(run, short_t_end);
-  if (v.status != Status::stable) return;
-  const Verdict within = judge(morris_cases::run_drop_case(drop_case_config(capillary_bound_cell(1, GetParam()))));
-  EXPECT_NE(within.status, Status::blown_up);
-  EXPECT_NEAR(v.pressure_jump, within.pressure_jump, 0.1 * run.sigma / run.radius);
-  EXPECT_LT(v.ke_late_max, ke_growth_factor * within.ke_late_max);
-  EXPECT_GT(v.ke_late_max, within.ke_late_max / ke_growth_factor);
+// The sound-bound dt axis (sigma = 0.1, c = 20), where the sound limit binds (k x the capillary
+// limit is 6.2 k x the sound limit): at k = 0.5 (3.1 x the sound limit, which carries a 0.25 safety
+// factor: docs/formulation.md §5) the map's runs are stable to t = 10; at k = 2 and 8 (12 and 49 x)
+// they blow up within the first 6 steps (reports/results/stability). The gate must tell the two apart:
+// the run at k = 8 blown up and reported with its step, time, particle and reason, the run at
+// k = 0.5 stable over the short run. (The capillary-bound axis, sigma = 10, has no such gate: there
+// the map's runs are degraded at every dt, k = 0.5 included, so a run beyond the limit cannot be
+// told from one within it by their verdicts: its boundary is the stability issue's to find.)
+TEST_P(StabilityBaseCase, TheSoundBoundDtAxisIsStableWithinAndBlownUpBeyondTheLimit) {
+  const DropCaseResult beyond = morris_cases::run_drop_case(drop_case_config(short_cell(Axis::dt_sound_bound, 8, GetParam())));
+  ASSERT_TRUE(beyond.fixed_dt);
+  ASSERT_STREQ(beyond.initial_limits[3].name, "capillary");
+  EXPECT_NEAR(*beyond.fixed_dt / beyond.initial_limits[3].dt, 8, 1e-9);
+  EXPECT_EQ(judge(beyond).status, Status::blown_up) << "dt = 8 x the capillary limit ran " << beyond.steps
+                                                     << " steps to t = " << beyond.samples.back().t << " unnoticed";
+  if (beyond.blown_up) expect_reported_blow_up(beyond, short_t_end);
+  const DropCaseResult within = morris_cases::run_drop_case(drop_case_config(short_cell(Axis::dt_sound_bound, 0.5, GetParam())));
+  const Verdict v = judge(within);
+  EXPECT_EQ(v.status, Status::stable) << "dt = 0.5 x the capillary limit: " << v.reasons() << within.blow_up_reason;
+  EXPECT_DOUBLE_EQ(within.samples.back().t, short_t_end);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, StabilityBaseCase,
