@@ -403,6 +403,62 @@ void check_stress_times_vector(unsigned seed) {
   }
 }
 
+// The drift test above holds the pressure and viscous terms to antisymmetry; it cannot catch a
+// wrong surface force (its net force comes from the same call), and its random-sign bound lets a
+// one-sided bias of about 4 / sqrt(N) of each particle's force through. This one catches any bias:
+// on the band with a flow of both its mirror symmetries (v_x = A sin(2 pi x / Lx) cos(2 pi y) odd
+// about x = Lx / 2 and even about y = 1/2, v_y = -A cos(2 pi x / Lx) sin(2 pi y) the reverse; the
+// lattice and the band are symmetric too) each particle's force is the mirror image of its
+// images', so the exact net surface force is zero at every step. In floating point it is the
+// round-off of the forces' n_nb-term sums (n_nb <= 100 at quintic hdx 1.5) and of the mirror
+// images' eps-level asymmetry, which the flow amplifies over the 50 steps: bounded by
+// 1e4 eps sum |f_a| (n_nb eps, times 100 for the amplification). A CSF force with a one-sided error of
+// 1e-6 of each particle's force (a planted fault) is 1e-6 sum |f_a| off: caught.
+Real largest_symmetric_net_force(const SurfaceTensionModelEntry<2>& model, SurfaceTensionModel scene_model) {
+  SceneConfig s = evolving_band_scene(scene_model);
+  s.initial_velocity = {};
+  Particles<2> particles = make_particles<2>(s);
+  const Real A = 0.05, Lx = s.domain_max[0] - s.domain_min[0];
+  for (std::size_t a = 0; a < particles.position.size(); ++a) {
+    const Real x = 2 * std::numbers::pi * particles.position[a][0] / Lx, y = 2 * std::numbers::pi * particles.position[a][1];
+    particles.velocity[a] = Vec<2>(A * std::sin(x) * std::cos(y), -A * std::cos(x) * std::sin(y));
+  }
+  Simulation<2> sim(s, std::move(particles), &model);
+  Real worst = 0;
+  for (int step = 0; step <= 50; ++step) {
+    const auto& p = sim.particles();
+    std::vector<Vec<2>> acc(p.position.size(), Vec<2>::Zero());
+    model.add_acceleration({p, sim.neighbours(), sim.rates().interface, s, sim.model().context(), s.physics.surface_tension.sigma},
+                           acc);
+    Vec<2> F = Vec<2>::Zero();
+    Real total = 0;
+    for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) F += p.mass[a] * acc[a], total += p.mass[a] * acc[a].norm();
+    worst = std::max(worst, F.norm() / total);
+    sim.step(2e-4);
+  }
+  return worst;
+}
+
+// CSF with a one-sided error of 1e-6 of each particle's force along x: a planted fault.
+void csf_with_a_bias(const SurfaceTensionInputs<2>& in, std::span<Vec<2>> acceleration) {
+  std::vector<Vec<2>> own(acceleration.size(), Vec<2>::Zero());
+  surface_tension_model<2>(SurfaceTensionModel::csf).add_acceleration(in, own);
+  for (std::size_t a = 0; a < own.size(); ++a) acceleration[a] += own[a] + 1e-6 * own[a].norm() * Vec<2>::UnitX();
+}
+
+TEST(SurfaceTension, NetForceOfAMirrorSymmetricFlowIsRoundOffAndABiasIsCaught) {
+  for (SurfaceTensionModel model : {SurfaceTensionModel::csf, SurfaceTensionModel::singularity_free}) {
+    const Real worst = largest_symmetric_net_force(surface_tension_model<2>(model), model);
+    std::printf("%s: largest |sum f| / sum |f| over 50 steps %.2e (bound %.2e)\n", surface_tension_model<2>(model).name,
+                worst, 1e4 * eps);
+    EXPECT_LE(worst, 1e4 * eps) << surface_tension_model<2>(model).name;
+  }
+  static const SurfaceTensionModelEntry<2> biased{"csf_biased", csf_with_a_bias, nullptr};
+  const Real worst = largest_symmetric_net_force(biased, SurfaceTensionModel::csf);
+  std::printf("csf with a 1e-6 bias: %.2e\n", worst);
+  EXPECT_GT(worst, 1e4 * eps);
+}
+
 TEST(SurfaceTension, StressTimesAVectorIsTheStressMatrixTimesIt) {
   check_stress_times_vector<2>(3);
   check_stress_times_vector<3>(4);
