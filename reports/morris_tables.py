@@ -13,14 +13,7 @@ from morris_numbers import (difference_order, difference_text, expected_jump, fm
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
 from convergence import order_text
 from report_layout import table
-from run_flags import LATE_GROWTH_FACTOR, NO_OSCILLATION_FRACTION, OVERDAMPED_DECAY
-
-
-FLAGS_LEGEND = (f"*unstable*: blown up, or a particle faster than the capillary speed sqrt(σ / (ρ_min dx)); *late "
-                f"growth*: the largest speed over the last 20 % of the run above {LATE_GROWTH_FACTOR:g} × that over the "
-                f"middle 20 %; *no oscillation* (oscillating cases): no damped-sinusoid fit, its amplitude below "
-                f"{NO_OSCILLATION_FRACTION:g} of the largest abs(D), or its mode decaying more than ×{OVERDAMPED_DECAY:g} "
-                "in a period (near or beyond critical damping) (reports/run_flags.py).")
+from run_flags import FLAGS_LEGEND
 
 
 def rod_rows(runs):

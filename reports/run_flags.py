@@ -19,6 +19,11 @@ LATE_GROWTH_FACTOR = 2.0
 NO_OSCILLATION_FRACTION = 0.1
 OVERDAMPED_DECAY = 100.0
 MIDDLE, LATE = (0.4, 0.6), (0.8, 1.0)  # fractions of the run's end time
+FLAGS_LEGEND = (f"*unstable*: blown up, or a particle faster than the capillary speed sqrt(σ / (ρ_min dx)); *late "
+                f"growth*: the largest speed over the last 20 % of the run above {LATE_GROWTH_FACTOR:g} × that over the "
+                f"middle 20 %; *no oscillation* (oscillating cases): no damped-sinusoid fit, its amplitude below "
+                f"{NO_OSCILLATION_FRACTION:g} of the largest abs(D), or its mode decaying more than ×{OVERDAMPED_DECAY:g} "
+                "in a period (near or beyond critical damping) (reports/run_flags.py).")
 
 
 def capillary_speed(sigma, rho_min, dx):
@@ -51,3 +56,12 @@ def flags(t, max_speed, t_end, status, speed_limit, deformation=None, mode=None)
         elif mode[1] * mode[2] > math.log(OVERDAMPED_DECAY):
             found.append(f"no oscillation (the fitted mode decays ×{math.exp(min(mode[1] * mode[2], 700)):.2g} in a period)")
     return found
+
+
+def series_flags(row, series_rows, speed_limit):
+    """The flags (unstable, late growth) of a study's summary row and its series rows (t, max_speed), as text: '–' when
+    none applies."""
+    t = [float(x["t"]) for x in series_rows]
+    speeds = [float(x["max_speed"]) for x in series_rows]
+    t_end = float(row.get("t_final") or row["t_end"])
+    return "; ".join(flags(t, speeds, t_end, row["status"], speed_limit)) or "–"

@@ -24,6 +24,7 @@ from convergence import observed_order  # noqa: E402
 from figures import display_name, finish, plt  # noqa: E402
 from study_io import read_runs_of  # noqa: E402
 from report_layout import table_head  # noqa: E402
+from run_flags import FLAGS_LEGEND, capillary_speed, series_flags  # noqa: E402
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -101,9 +102,10 @@ def summary(runs):
            f"omega0 = {omega0:.3f}, runs to t = {', '.join(f'{t:g}' for t in ends)}. The amplitude is the first sine mode of the band's indicator, "
            "(2/L) sum V sin(kx); the error is the rms over the samples of (a - a_Prosperetti) / a0 (reference/analytic.py, "
            "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log(e_coarse / e_fine) / log(n_fine / n_coarse) "
-           "between successive resolutions, none where the error does not fall (reports/convergence.py).", "",
-           *table_head("| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | steps "
-                       "| wall s |")]
+           "between successive resolutions, none where the error does not fall (reports/convergence.py). "
+           f"Flags: {FLAGS_LEGEND}", "",
+           *table_head("| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | flags "
+                       "| steps | wall s |")]
     findings = []
     rank = {m: i for i, m in enumerate(MODELS)}
     for model, t_end in sorted(table, key=lambda key: (key[1], rank.get(key[0], len(MODELS)), key[0])):
@@ -115,8 +117,9 @@ def summary(runs):
             trough = f"{float(r['trough_time']):.4f} ({float(r['trough_time_ref']):.4f})" if r["trough_time"] else "-"
             depth = f"{float(r['trough_amplitude']):.4f} ({float(r['trough_amplitude_ref']):.4f})" if r["trough_time"] else "-"
             order = f"{orders[n]:.2f}" if n in orders else ""
+            flagged = series_flags(r, runs[(r["label"], t_end)][1], capillary_speed(p["sigma"], 1.0, 1 / n))
             md.append(f"| {model} | {t_end:g} | {n} | {errors[n]:.4f} | {order} | {float(r['amplitude_t0_error']):+.1e} | {trough} | "
-                      f"{depth} | {r['steps']} | {float(r['wall_seconds']):.0f} |")
+                      f"{depth} | {flagged} | {r['steps']} | {float(r['wall_seconds']):.0f} |")
         ns = sorted(errors)
         falling = all(errors[a] > errors[b] for a, b in zip(ns, ns[1:]))
         text = ", ".join(f"{errors[n]:.4f}" for n in ns)

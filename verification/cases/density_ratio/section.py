@@ -20,7 +20,8 @@ from figures import display_name, finish, plt
 from morris_numbers import (expected_jump, fit_period_error, flags_text, fmt, inviscid_period, jump_error, jump_error_estimate,
                             percent, percent_estimate)
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
-from morris_tables import FLAGS_LEGEND, order_sentences
+from morris_tables import order_sentences
+from run_flags import FLAGS_LEGEND
 from report_layout import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES

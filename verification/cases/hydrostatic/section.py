@@ -17,6 +17,7 @@ import numpy as np
 from convergence import observed_order
 from figures import finish, plt
 from report_layout import table
+from run_flags import series_flags
 from study_io import read_runs_of
 
 
@@ -74,15 +75,17 @@ def section(out, folders):
            f"c = {fmt(float(first['c']), 'g')}, ρ0 = {fmt(float(first['rho0']), 'g')}, Morris viscosity, quintic hdx 1.5, "
            "started from the exact isothermal column ([initial] hydrostatic). The pressure is compared with that column "
            "plus the uniform offset c²ρ0(S - 1) of the kernel's lattice sum S, which no pressure force sees. Speeds in "
-           f"units of sqrt(gH); ρ0 g H = {fmt(rho_g_h, 'g')}.", ""]
+           f"units of sqrt(gH); ρ0 g H = {fmt(rho_g_h, 'g')}. Flags: *unstable* (blown up) and *late growth* as in the "
+           "drop sections (no surface tension: no capillary speed).", ""]
     header = ["dx", "fluid + wall particles", "t_end", "status", "max abs(v)", "max abs(v), t ≥ t_end/2",
               "max abs(p - exact - offset) at t_end", "/ ρ0 g H", "lattice offset", "mass change",
-              "energy change / E0", "steps", "wall s"]
+              "energy change / E0", "flags", "steps", "wall s"]
     rows = [[row["dx"], f"{row['particles']} + {row['wall_particles']}", fmt(float(row["t_end"]), "g"), row["status"],
              fmt(float(row["max_speed"])), fmt(float(row["max_speed_late"])), fmt(float(row["max_pressure_error_final"])),
              fmt(float(row["max_pressure_error_final"]) / rho_g_h), fmt(float(row["lattice_offset"])),
-             fmt(float(row["mass_change"])), fmt(float(row["energy_change"]) / float(row["energy0"])), row["steps"],
-             fmt(float(row["wall_seconds"]), ".0f")] for _, (row, _, _) in sorted(runs.items(), reverse=True)]
+             fmt(float(row["mass_change"])), fmt(float(row["energy_change"]) / float(row["energy0"])),
+             series_flags(row, series, math.inf), row["steps"], fmt(float(row["wall_seconds"]), ".0f")]
+            for _, (row, series, _) in sorted(runs.items(), reverse=True)]
     md += table(header, rows) + ["![hydrostatic column](hydrostatic.png)", ""]
     findings = []
     for column, what in (("max_speed_late", "late spurious speed"), ("max_pressure_error_final", "pressure error")):

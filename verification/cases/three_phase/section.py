@@ -19,6 +19,7 @@ import pathlib
 from figures import display_name, finish, plt
 from study_io import read_rows, read_runs_of, table_path
 from report_layout import table_head
+from run_flags import FLAGS_LEGEND, capillary_speed, series_flags
 
 MODELS = ("csf", "singularity_free", "stress")
 
@@ -27,6 +28,11 @@ def read_runs(folders):
     """{(label, t_end): (summary row, [series rows])}, the later folder winning."""
     return read_runs_of(folders, "neumann_lens_summary.csv", ["neumann_lens_series.csv"],
                         key=lambda row: (row["label"], float(row["t_end"])))
+
+
+def lens_capillary_speed(row):
+    """The capillary speed sqrt(sigma / (rho dx)) of the largest coefficient (rho = 1 in both lens scenes)."""
+    return capillary_speed(max(float(row[f"sigma_{kl}"]) for kl in ("01", "02", "12")), 1.0, float(row["dx"]))
 
 
 def angle_errors(row):
@@ -50,12 +56,13 @@ def summary(runs):
           "support) are fitted by circles and the 0/1 interface by a line; at the two triple points (where the "
           "circles meet) the angle inside each phase is measured between the tangents and compared with the "
           "Neumann triangle (law of cosines on the triangle of forces). The measurement resolves an angle to "
-          "about 2 dx / R (the triple point is placed to within dx along each arc), given as 'bound'.", ""]
+          "about 2 dx / R (the triple point is placed to within dx along each arc), given as 'bound'. "
+          f"Flags: {FLAGS_LEGEND}", ""]
     if not runs:
         return md + ["No results.", ""], []
     md += [*table_head("| set | model | n | t_end | status | left 0 / 1 / 2 (deg) | right 0 / 1 / 2 (deg) | Neumann (deg) | "
                        "max error (deg) | bound 2dx/R (deg) | R_02, R_12 | arc area / pi R0^2 | p_lens - p_out | Laplace s02/R02, s12/R12 | "
-           "KE end / peak | wall s |")]
+           "KE end / peak | flags | wall s |")]
     series_of = {(r["label"], float(r["t_end"])): ser for r, ser in runs.values()}
     rows = sorted((r for r, _ in runs.values()),
                   key=lambda r: (r["sigmas"], MODELS.index(r["model"]) if r["model"] in MODELS else 9, int(r["resolution"]),
@@ -73,6 +80,7 @@ def summary(runs):
                   f"{fmt('left')} | {fmt('right')} | {neumann} | {worst:.1f} | {bound:.1f} | "
                   f"{float(r['r_02']):.3f}, {float(r['r_12']):.3f} | {float(r['arc_area']) / float(r['initial_area']):.3f} | "
                   f"{jump:.3f} | {float(r['laplace_02']):.3f}, {float(r['laplace_12']):.3f} | {settled} | "
+                  f"{series_flags(r, series_of[(r['label'], float(r['t_end']))], lens_capillary_speed(r))} | "
                   f"{float(r['wall_seconds']):.0f} |")
         if r["valid"] == "1":
             findings.append((r, worst, bound))
