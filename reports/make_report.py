@@ -217,6 +217,34 @@ def stale_note(used, fingerprint):
                    "(marked in the provenance table at the end; `reports/results_provenance.py --stale` lists them).")
 
 
+def made_by(directories, fingerprint):
+    """Which code made a section's results: one line naming each commit with its result count, marking a result built
+    from an uncommitted tree ("-dirty": no commit reproduces it) and one whose physics fingerprint is not the
+    build's (stale), so a reader can tell which code made which verdict."""
+    commits = {}
+    for directory in directories:
+        record = read_record(directory) or {}
+        commit = record.get("provenance", {}).get("git_commit", "?")
+        entry = commits.setdefault(commit, [0, 0])
+        entry[0] += 1
+        entry[1] += freshness([record], fingerprint) == "current"
+    parts = []
+    for commit, (count, current) in sorted(commits.items()):
+        what = "current" if current == count else "stale" if current == 0 else f"{current} current, {count - current} stale"
+        parts.append(f"`{commit.removesuffix('-dirty')[:10]}`{'-dirty' if commit.endswith('-dirty') else ''} "
+                     f"({count} result{'s' * (count > 1)}, {what})")
+    dirty = any(c.endswith("-dirty") for c in commits)
+    return (f"*Made by: {'; '.join(parts)}" + ("; -dirty: built from an uncommitted tree, which no commit reproduces" if dirty else "")
+            + ". Folders and commands: the provenance table at the end.*") if parts else ""
+
+
+def with_made_by(text, line):
+    """The section's text with the made-by line under its first heading."""
+    lines = text.splitlines()
+    first = next((i for i, l in enumerate(lines) if l.startswith("#")), -1)
+    return "\n".join(lines[:first + 1] + ["", line] + lines[first + 1:]) if line else text
+
+
 def write_html(markdown_text, path):
     try:
         import markdown
@@ -418,10 +446,12 @@ def main():
           + (f"No stored result of: {', '.join(missing)} (their sections are left out or say so)." if missing else ""), "",
           stale_note(used, fingerprint), "",
           CLAIMS_HEADING, ""]
+    claim_dirs = section_dirs.get("static_interface", []) + section_dirs.get("morris", [])
+    md += ([made_by(claim_dirs, fingerprint), ""] if claim_dirs else [])
     md += claims.claims_section(section_dirs.get("static_interface", []), section_dirs.get("morris", []))
     md += [""]
-    for text in texts.values():  # in the order of verification/cases/cases.txt
-        md += [text, ""]
+    for name, text in texts.items():  # in the order of verification/cases/cases.txt
+        md += [with_made_by(text, made_by(section_dirs[name], fingerprint)), ""]
     md += speed_precision_section()
     lines, _ = move_long_tables("\n".join(md).splitlines(), out)  # the sections' texts in lines; provenance stays whole
     lines += ["## Provenance of the results", ""] + provenance_table(used, fingerprint) + [""]

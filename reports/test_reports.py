@@ -340,6 +340,25 @@ class CapillaryWaveSection(unittest.TestCase):
         self.assertIn("csf (to t = 2): rms error 0.2000 at 32 per wavelength only", text)
 
 
+class MadeBy(unittest.TestCase):
+    """Each section names the commits of its results, marking dirty and stale ones."""
+
+    def test_commits_counted_and_marked(self):
+        tmp = pathlib.Path(tempfile.mkdtemp())
+        for name, commit, fingerprint in (("a", "1234567890abcdef", "f" * 16), ("b", "1234567890abcdef", "0" * 16),
+                                          ("c", "fedcba0987654321-dirty", "f" * 16)):
+            (tmp / name).mkdir()
+            (tmp / name / "provenance.json").write_text(json.dumps(
+                {"schema": "sphst-study/1", "study": "x", "status": "complete",
+                 "provenance": {"git_commit": commit, "physics_fingerprint": fingerprint}}))
+        line = make_report.made_by([tmp / "a", tmp / "b", tmp / "c"], "f" * 16)
+        self.assertIn("`1234567890` (2 results, 1 current, 1 stale)", line)
+        self.assertIn("`fedcba0987`-dirty (1 result, current)", line)
+        self.assertIn("-dirty: built from an uncommitted tree", line)
+        self.assertEqual(make_report.with_made_by("## T\ntext", line).splitlines()[:3], ["## T", "", line])
+        self.assertEqual(make_report.made_by([], "f" * 16), "")
+
+
 class CaseRegistry(unittest.TestCase):
     """verification/cases: every case folder registered and whole, study names unique, inputs present, every
     section with the one signature."""
