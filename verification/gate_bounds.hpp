@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -25,33 +26,36 @@ struct GateBound {
   bool holds(double measured) const { return error_holds(relative_error(measured)); }
 };
 
-inline std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  return cells;
-}
-
-// The bound of `gate` for `model` in `file`; throws naming the file when it is missing.
-inline GateBound gate_bound(const std::filesystem::path& file, const std::string& gate, const std::string& model) {
+// The rows of a gate file (the gates' bounds here, the static-interface KE gate's too): '#' lines
+// are its provenance, the first other line names the columns, each row maps them to its cells.
+// Throws naming the file when it cannot be read or a row's cells are not the header's columns.
+inline std::vector<std::map<std::string, std::string>> read_gate_file(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> cells = split_csv_line(line);
+    std::vector<std::string> cells;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    if (line.back() == ',') cells.emplace_back();  // getline drops a last empty cell
     if (header.empty()) {
       header = cells;
       continue;
     }
-    auto cell = [&](const std::string& name) -> const std::string& {
-      for (std::size_t i = 0; i < header.size(); ++i)
-        if (header[i] == name && i < cells.size()) return cells[i];
-      throw std::runtime_error(file.string() + ": no column '" + name + "'");
-    };
-    if (cell("gate") != gate || cell("model") != model) continue;
-    return GateBound{std::stod(cell("reference")), std::stod(cell("lower")), std::stod(cell("upper")), cell("commit")};
+    if (cells.size() != header.size()) throw std::runtime_error(file.string() + ": a row whose cells are not the header's columns: " + line);
+    std::map<std::string, std::string>& row = rows.emplace_back();
+    for (std::size_t i = 0; i < header.size(); ++i) row[header[i]] = cells[i];
   }
+  return rows;
+}
+
+// The bound of `gate` for `model` in `file`; throws naming the file when it is missing.
+inline GateBound gate_bound(const std::filesystem::path& file, const std::string& gate, const std::string& model) {
+  for (const auto& row : read_gate_file(file))
+    if (row.at("gate") == gate && row.at("model") == model)
+      return GateBound{std::stod(row.at("reference")), std::stod(row.at("lower")), std::stod(row.at("upper")), row.at("commit")};
   throw std::runtime_error(file.string() + ": no bound for gate '" + gate + "', model '" + model + "'");
 }
 

@@ -14,11 +14,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "gate_bounds.hpp"
 #include "static_interface.hpp"
 #include "surface_tension/surface_tension.hpp"
 
@@ -33,39 +32,26 @@ struct GateRow {
   double bound = 0;
 };
 
+// The gate file's rows (columns kernel,hdx,hdx_normal,hdx_curvature,model,mu,shifting,seed,t_gate,bound).
 std::vector<GateRow> read_gate_rows() {
-  const std::filesystem::path file =
-      std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/static_interface/static_interface_ke_gate.csv";
-  std::ifstream in(file);
-  EXPECT_TRUE(in) << "cannot read " << file;
   std::vector<GateRow> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {  // kernel,hdx,hdx_normal,hdx_curvature,model,mu,shifting,seed,t_gate,bound
-      header = false;
-      continue;
-    }
-    std::stringstream fields(line);
-    std::vector<std::string> f;
-    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
-    EXPECT_EQ(f.size(), 10u) << file << ": " << line;
-    if (f.size() != 10) continue;
+  for (const auto& f : cases::read_gate_file(std::filesystem::path(SPHST_SOURCE_DIR) /
+                                             "verification/cases/static_interface/static_interface_ke_gate.csv")) {
     GateRow row;
     StaticInterfaceConfig& c = row.config;
-    c.kernel = parse_kernel_type(f[0]);
-    c.hdx = std::stod(f[1]);
-    c.hdx_normal = std::stod(f[2]);
-    c.hdx_curvature = std::stod(f[3]);
-    c.model = surface_tension_model_named(f[4]);
-    c.mu = std::stod(f[5]);
-    c.shifting = std::stod(f[6]);
-    c.seed = static_cast<unsigned>(std::stoul(f[7]));
-    c.t_gate = c.t_end = std::stod(f[8]);
-    row.bound = std::stod(f[9]);
+    c.kernel = parse_kernel_type(f.at("kernel"));
+    c.hdx = std::stod(f.at("hdx"));
+    c.hdx_normal = std::stod(f.at("hdx_normal"));
+    c.hdx_curvature = std::stod(f.at("hdx_curvature"));
+    c.model = surface_tension_model_named(f.at("model"));
+    c.mu = std::stod(f.at("mu"));
+    c.shifting = std::stod(f.at("shifting"));
+    c.seed = static_cast<unsigned>(std::stoul(f.at("seed")));
+    c.t_gate = c.t_end = std::stod(f.at("t_gate"));
+    row.bound = std::stod(f.at("bound"));
     rows.push_back(row);
   }
+  EXPECT_FALSE(rows.empty()) << "the gate file has no rows";
   return rows;
 }
 
