@@ -47,4 +47,16 @@ inline double gate_period(const DropCaseConfig& c) {
   return sample_period(r, &DropSample::deformation).value_or(NAN);
 }
 
+// The gate holds on the measured value (the message gives its error and the bounds).
+inline void expect_within(const GateBound& bound, double measured, const std::string& what) {
+  EXPECT_TRUE(bound.holds(measured)) << what << ": error " << bound.relative_error(measured) << " outside ["
+                                     << bound.lower << ", " << bound.upper << "]";
+}
+
+// The drop gates' planted faults: the same run with sigma doubled and halved; the gate must fail on both.
+template <class Measure>
+void expect_sigma_faults_caught(const DropCaseConfig& c, const GateBound& bound, Measure measure) {
+  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(measure(with_sigma(c, sigma)))) << c.label() << ", sigma " << sigma;
+}
+
 }  // namespace sphst::morris_cases

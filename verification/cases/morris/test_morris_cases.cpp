@@ -66,15 +66,14 @@ TEST(MorrisCases, EquilibriumRodPressureJumpIsSigmaOverR) {
     std::printf("%s: pressure jump %.4f\n", c.label().c_str(), jump);
     if (model == SurfaceTensionModel::stress) continue;
     const GateBound bound = gate_bound(gates_file, "rod_jump", surface_tension_model<2>(model).name);
-    EXPECT_TRUE(bound.holds(jump)) << c.label() << ": error " << bound.relative_error(jump) << " outside [" << bound.lower
-                                   << ", " << bound.upper << "]";
+    expect_within(bound, jump, c.label());
   }
 }
 
 TEST(MorrisCases, EquilibriumRodGateCatchesADoubledOrHalvedSurfaceTension) {
   const DropCaseConfig c = gate_config(DropCase::equilibrium_rod, SurfaceTensionModel::csf, 25, 2.0);
   const GateBound bound = gate_bound(gates_file, "rod_jump", "csf");
-  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_jump(with_sigma(c, sigma)))) << "sigma " << sigma;
+  expect_sigma_faults_caught(c, bound, gate_jump);
 }
 
 // The square droplet at 40 across (dx = 0.025), t = 0.6 (relaxed: at mu = 0.05 the corners have
@@ -99,14 +98,14 @@ TEST(MorrisCases, SquareDropletRelaxesToTheEqualAreaCircle) {
     EXPECT_NEAR(last.equivalent_radius, R, 0.03 * R) << c.label();
     const GateBound bound = gate_bound(gates_file, "square_jump", surface_tension_model<2>(model).name);
     EXPECT_NEAR(bound.reference, r.sigma / R, 1e-4) << "the stored reference is this case's sigma/R";
-    EXPECT_TRUE(bound.holds(jump)) << c.label() << ": error " << bound.relative_error(jump);
+    expect_within(bound, jump, c.label());
   }
 }
 
 TEST(MorrisCases, SquareDropletGateCatchesADoubledOrHalvedSurfaceTension) {
   const DropCaseConfig c = gate_config(DropCase::square_droplet, SurfaceTensionModel::csf, 40, 0.6);
   const GateBound bound = gate_bound(gates_file, "square_jump", "csf");
-  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_jump(with_sigma(c, sigma)))) << "sigma " << sigma;
+  expect_sigma_faults_caught(c, bound, gate_jump);
 }
 
 // The oscillating rod at 50 across (R = 10 dx), mu = 0.005, t = 1 (the study's run): the period of
@@ -121,13 +120,13 @@ TEST(MorrisCases, OscillatingRodPeriodIsTheViscousModeTwoPeriod) {
   std::printf("%s: period %.4f (viscous reference %.4f, %+.1f %%)\n", c.label().c_str(), period, bound.reference,
               100 * bound.relative_error(period));
   EXPECT_NEAR(bound.reference, 0.344028, 1e-6);
-  EXPECT_TRUE(bound.holds(period)) << c.label() << ": error " << bound.relative_error(period);
+  expect_within(bound, period, c.label());
 }
 
 TEST(MorrisCases, OscillatingRodGateCatchesADoubledOrHalvedSurfaceTension) {
   const DropCaseConfig c = gate_config(DropCase::oscillating_rod, SurfaceTensionModel::csf, 50, 1.0);
   const GateBound bound = gate_bound(gates_file, "rod_period", "csf");
-  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_period(with_sigma(c, sigma)))) << "sigma " << sigma;
+  expect_sigma_faults_caught(c, bound, gate_period);
 }
 
 }  // namespace

@@ -30,13 +30,13 @@ TEST(MorrisCases, StaticSpherePressureJumpIsTwoSigmaOverR) {
   const GateBound bound = gate_bound(gates_file, "sphere_jump", "csf");
   std::printf("%s: pressure jump %.4f (2 sigma/R %.4f)\n", c.label().c_str(), jump, bound.reference);
   EXPECT_EQ(bound.reference, 8.0);
-  EXPECT_TRUE(bound.holds(jump)) << c.label() << ": error " << bound.relative_error(jump);
+  expect_within(bound, jump, c.label());
 }
 
 TEST(MorrisCases, StaticSphereGateCatchesADoubledOrHalvedSurfaceTension) {
   const DropCaseConfig c = gate_config(DropCase::static_sphere, SurfaceTensionModel::csf, 20, 0.4);
   const GateBound bound = gate_bound(gates_file, "sphere_jump", "csf");
-  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_jump(with_sigma(c, sigma)))) << "sigma " << sigma;
+  expect_sigma_faults_caught(c, bound, gate_jump);
 }
 
 // The oscillating sphere at 20 across (R = 5 dx), CSF, mu = 0.005, t = 1 (the study's run): the
@@ -52,13 +52,13 @@ TEST(MorrisCases, OscillatingSpherePeriodIsTheModeTwoPeriod) {
               100 * bound.relative_error(period));
   EXPECT_NEAR(bound.reference, 0.358484, 1e-6);
   EXPECT_EQ(bound.lower, 0.0);
-  EXPECT_TRUE(bound.holds(period)) << c.label() << ": error " << bound.relative_error(period);
+  expect_within(bound, period, c.label());
 }
 
 TEST(MorrisCases, OscillatingSphereGateCatchesADoubledOrHalvedSurfaceTension) {
   const DropCaseConfig c = gate_config(DropCase::oscillating_sphere, SurfaceTensionModel::csf, 20, 1.0);
   const GateBound bound = gate_bound(gates_file, "sphere_period", "csf");
-  for (double sigma : {2.0, 0.5}) EXPECT_FALSE(bound.holds(gate_period(with_sigma(c, sigma)))) << "sigma " << sigma;
+  expect_sigma_faults_caught(c, bound, gate_period);
 }
 
 }  // namespace
