@@ -21,7 +21,7 @@ the Neumann triangle's, on a three_phase_study run with the equal coefficients).
                  wrong whatever the resolution (this is what catches a doubled surface tension, 0.71 x the period)
 
 An improvement (a smaller |error|) always passes and, rewritten, tightens the bounds. Without --write the tool prints the
-new bounds beside the stored ones. --write stores them, refusing a looser bound (lower below or upper above the stored
+new bounds beside the stored ones. --write stores them (every file or none), refusing a looser bound (lower below or upper above the stored
 one) unless --loosen gives the reason, which goes into the file (and belongs in the commit message), and refusing a
 build from an uncommitted tree.
 """
@@ -55,23 +55,27 @@ def read_gates(path):
 
 
 def measure(run, kind):
-    """(reference, the relative error as an Estimate) of the gate's measure on one run."""
+    """(reference, the relative error as an Estimate) of the gate's measure on one run: the value the study's summary
+    holds (what the C++ gate computes: the jump's time mean, the crossings' period), its uncertainty from the series."""
     if kind == "jump":
-        return expected_jump(run), jump_error_estimate(run)
+        reference = expected_jump(run)
+        return reference, Estimate(run.num("pressure_jump") / reference - 1, jump_error_estimate(run).error)
     reference = viscous_reference(run)[0] if kind == "period_viscous" else inviscid_period(run)
-    crossing = period_from_crossings(run.series["t"], run.series["deformation"])
+    period = run.num("period_deformation")
+    crossing = period_from_crossings(run.series["t"], run.series["deformation"])  # for its standard error
     fit = damped_fit(run)
-    spread = abs(fit.period - crossing.value) if fit else math.nan
-    return reference, Estimate(crossing.value / reference - 1, None if crossing.error is None else crossing.error / reference,
+    spread = abs(fit.period - period) if fit else math.nan
+    return reference, Estimate(period / reference - 1, None if crossing.error is None else crossing.error / reference,
                                spread / reference)
 
 
 def lens_measure(row):
-    """(reference, the largest relative angle error as an Estimate) of a three_phase_study summary row."""
-    errors = [abs(float(row[f"{side}_{k}_deg"]) / float(row[f"neumann_{k}_deg"]) - 1) for side in ("left", "right") for k in range(3)]
+    """(reference, the largest relative angle error as an Estimate) of a three_phase_study summary row: the study's
+    largest_angle_error (the C++ gate's measure), its uncertainty the measurement's resolution 2 dx / R_min over
+    sqrt 3 relative to the smallest Neumann angle."""
     resolution = 2 * float(row["dx"]) / min(float(row["r_02"]), float(row["r_12"]))  # radians
-    worst = max(range(3), key=lambda k: max(errors[k], errors[3 + k]))
-    return float(row["neumann_0_deg"]), Estimate(max(errors), resolution / math.sqrt(3) / math.radians(float(row[f"neumann_{worst}_deg"])))
+    smallest = min(float(row[f"neumann_{k}_deg"]) for k in range(3))
+    return float(row["neumann_0_deg"]), Estimate(float(row["largest_angle_error"]), resolution / math.sqrt(3) / math.radians(smallest))
 
 
 def bounds(kind, error):
@@ -114,7 +118,7 @@ def main():
     args = parser.parse_args()
     build = args.build.resolve()
     out = (args.out or build / "gate_baselines").resolve()
-    refused = []
+    refused, written = [], {}
     for path in sorted(CASES_DIR.glob("*/gates.csv")):
         comments, rows = read_gates(path)
         new_rows = []
@@ -126,29 +130,30 @@ def main():
             print(f"{path.parent.name}/{row['gate']} {row['model']}: error {error.text('+.4g', 100, ' %')}, bounds "
                   f"[{100 * lower:+.3g}, {100 * upper:+.3g}] %" + (f" (stored [{100 * old[0]:+.3g}, {100 * old[1]:+.3g}] %)" if old else "")
                   + (" LOOSER" if looser else ""), flush=True)
-            if looser and not args.loosen:
+            if looser:
                 refused.append(f"{path.parent.name}/{row['gate']} {row['model']}")
             new_rows.append({**{c: row[c] for c in DEFINITION}, "reference": number(reference), "error": number(error.value),
                              "uncertainty": number(error.uncertainty), "k": f"{K:g}", "lower": number(lower),
                              "upper": number(upper), "commit": provenance["git_commit"],
                              "fingerprint": provenance.get("physics_fingerprint", "")})
-        if not args.write:
-            continue
-        if refused:
-            sys.exit("gate_baselines: not written: looser bounds for " + ", ".join(refused) + " (give --loosen REASON)")
-        dirty = [r["commit"] for r in new_rows if r["commit"].endswith("-dirty")]
-        if dirty:
-            sys.exit(f"gate_baselines: not written: built from an uncommitted tree ({dirty[0]}): commit, rebuild, rerun")
-        kept = [c for c in comments if not c.startswith("# loosened:")]
-        if args.loosen:
-            kept.append(f"# loosened: {args.loosen}")
+        loosened = args.loosen and any(r.startswith(f"{path.parent.name}/") for r in refused)
+        kept = [c for c in comments if not c.startswith("# loosened:")] + ([f"# loosened: {args.loosen}"] if loosened else [])
         text = io.StringIO()
         writer = csv.DictWriter(text, COLUMNS, lineterminator="\n")
         writer.writeheader()
         writer.writerows(new_rows)
-        path.write_text("\n".join(kept) + "\n" + text.getvalue())
+        written[path] = "\n".join(kept) + "\n" + text.getvalue()
+    if not args.write:
+        return
+    # every file or none: a refusal anywhere leaves all of them as they were
+    if refused and not args.loosen:
+        sys.exit("gate_baselines: nothing written: looser bounds for " + ", ".join(refused) + " (give --loosen REASON)")
+    dirty = [line for text in written.values() for line in text.splitlines() if "-dirty," in line]
+    if dirty:
+        sys.exit(f"gate_baselines: nothing written: built from an uncommitted tree ({dirty[0]}): commit, rebuild, rerun")
+    for path, text in written.items():
+        path.write_text(text)
         print(f"gate_baselines: wrote {path}", flush=True)
-
 
 if __name__ == "__main__":
     main()

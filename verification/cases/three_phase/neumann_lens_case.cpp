@@ -83,6 +83,13 @@ std::string LensConfig::label() const {
   return text;
 }
 
+double largest_angle_error(const LensShape& shape, const std::array<double, 3>& neumann) {
+  double worst = 0;
+  for (const auto& side : shape.angles)
+    for (std::size_t k = 0; k < 3; ++k) worst = std::max(worst, std::abs(side[k] / neumann[k] - 1));
+  return worst;
+}
+
 std::array<double, 3> neumann_angles(double s01, double s02, double s12) {
   const auto opposite = [](double s_opposite, double s_a, double s_b) {
     return std::acos(std::clamp((s_opposite * s_opposite - s_a * s_a - s_b * s_b) / (2 * s_a * s_b), -1.0, 1.0));

@@ -78,6 +78,10 @@ struct LensResult {
   double wall_seconds = 0;
 };
 
+// The largest relative error of the six angles at the two triple points against `neumann`: the lens
+// gate's measure (test_three_phase.cpp), written by the study as its summary's largest_angle_error.
+double largest_angle_error(const LensShape& shape, const std::array<double, 3>& neumann);
+
 // The scene a configuration runs: the scene file with the configuration's overrides.
 SceneConfig lens_scene(const LensConfig& config);
 

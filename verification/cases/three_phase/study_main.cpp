@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
              "r_02,rms_02,points_02,r_12,rms_12,points_12,line_y0,line_slope,line_rms,points_01,line_offset,"
              "triple_left_x,triple_left_y,triple_right_x,triple_right_y,"
              "initial_area,arc_area,lens_volume_t0,lens_volume,pressure_lens,pressure_outside,laplace_02,laplace_12,"
-             "final_kinetic_energy,final_max_speed,cx_02,cy_02,cx_12,cy_12\n";
+             "final_kinetic_energy,final_max_speed,cx_02,cy_02,cx_12,cy_12,largest_angle_error\n";
   series << "label,t,kinetic_energy,max_speed,surface_energy\n";
   particles << "label,index,x,y,phase\n";
   constexpr double deg = 180 / std::numbers::pi;
@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
                 << r.initial_area << ',' << s.area << ',' << r.lens_volume_t0 << ',' << r.lens_volume << ','
                 << r.pressure_lens << ',' << r.pressure_outside << ',' << r.sigma_pairs[1] / s.arc_02.radius << ','
                 << r.sigma_pairs[2] / s.arc_12.radius << ',' << last.kinetic_energy << ',' << last.max_speed << ','
-                << s.arc_02.cx << ',' << s.arc_02.cy << ',' << s.arc_12.cx << ',' << s.arc_12.cy << '\n';
+                << s.arc_02.cx << ',' << s.arc_02.cy << ',' << s.arc_12.cx << ',' << s.arc_12.cy << ','
+                << largest_angle_error(s, r.neumann) << '\n';
         for (const LensSample& x : r.samples)
           series << c.label() << ',' << x.t << ',' << x.kinetic_energy << ',' << x.max_speed << ',' << x.surface_energy
                  << '\n';

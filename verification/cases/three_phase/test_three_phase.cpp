@@ -47,14 +47,6 @@ TEST(NeumannTriangle, ExactAnglesFromTheLawOfCosines) {
 
 const std::filesystem::path gates_file = std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/three_phase/gates.csv";
 
-// The largest relative error of the six angles at the two triple points against `neumann`.
-double largest_angle_error(const LensShape& s, const std::array<double, 3>& neumann) {
-  double worst = 0;
-  for (std::size_t side = 0; side < 2; ++side)
-    for (std::size_t k = 0; k < 3; ++k) worst = std::max(worst, std::abs(s.angles[side][k] / neumann[k] - 1));
-  return worst;
-}
-
 LensResult gate_run(SigmaSet sigmas) {
   LensConfig c;
   c.model = SurfaceTensionModel::csf;
