@@ -49,11 +49,19 @@ template <int Dim>
 void measure_files(const std::filesystem::path& dir, const SceneConfig& scene, RunAnalysis& a) {
   const Domain<Dim> domain = make_domain<Dim>(scene);
   Vec<Dim> center = Vec<Dim>::Zero();
-  for (int k = 0; k < Dim; ++k) center[k] = a.has_drop ? nominal_drop(scene)->center[static_cast<std::size_t>(k)] : 0;
+  if (a.has_drop) {
+    const auto drop = nominal_drop(scene);
+    for (int k = 0; k < Dim; ++k) center[k] = drop->center[static_cast<std::size_t>(k)];
+  }
   for (const PvdSeries::Entry& entry : read_pvd(dir / "particles.pvd")) {
     const Particles<Dim> p = read_particles_vtp<Dim>(dir / entry.file);
-    if (a.has_drop) a.samples.push_back(measure_drop(p, domain, compute_diagnostics(p), entry.time, center, a.radius, a.support, scene.dx));
-    else a.samples.push_back(DropSample{.t = entry.time, .max_speed = compute_diagnostics(p).max_speed});
+    if (a.has_drop) {
+      a.samples.push_back(measure_drop(p, domain, compute_diagnostics(p), entry.time, center, a.radius, a.support, scene.dx));
+    } else {
+      DropSample& s = a.samples.emplace_back();  // no drop: the time and the largest speed only
+      s.t = entry.time;
+      s.max_speed = compute_diagnostics(p).max_speed;
+    }
     ++a.files;
   }
 }
