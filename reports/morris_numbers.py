@@ -140,16 +140,21 @@ def fit_period_error(run):
 OSCILLATING_CASES = ("oscillating_rod", "oscillating_sphere", "density_ratio_oscillating_drop")
 
 
-def flags_text(run):
-    """The run's flags (reports/run_flags.py: unstable, late growth, no oscillation), '–' when none applies."""
+def run_flags(run):
+    """The run's flags (reports/run_flags.py: unstable, late growth, no oscillation); None without series."""
     if not run.series:
-        return "no series"
+        return None
     oscillating = run.case in OSCILLATING_CASES
     fit = damped_fit(run) if oscillating else None
-    found = flags(run.series["t"], run.series["max_speed"], run.num("t_final"), run.row["status"],
-                  capillary_speed(run.num("sigma"), min(run.rho_in, run.rho_out), run.num("dx")),
-                  run.series["deformation"] if oscillating else None, (fit.amplitude, fit.damping, fit.period) if fit else None)
-    return "; ".join(found) or "–"
+    return flags(run.series["t"], run.series["max_speed"], run.num("t_final"), run.row["status"],
+                 capillary_speed(run.num("sigma"), min(run.rho_in, run.rho_out), run.num("dx")),
+                 run.series["deformation"] if oscillating else None, (fit.amplitude, fit.damping, fit.period) if fit else None)
+
+
+def flags_text(run):
+    """The run's flags as a table cell: '–' when none applies."""
+    found = run_flags(run)
+    return "no series" if found is None else "; ".join(found) or "–"
 
 
 def viscous_reference(run):

@@ -44,7 +44,7 @@ from figures import display_name, finish, plt  # noqa: E402
 
 import cases  # noqa: E402
 import make_report  # noqa: E402
-from morris_numbers import damped_fit, flags_text, viscous_reference  # noqa: E402
+from morris_numbers import damped_fit, run_flags, viscous_reference  # noqa: E402
 from morris_runs import read_runs  # noqa: E402
 from report_layout import demote, table_head  # noqa: E402
 from study_io import read_record, read_rows  # noqa: E402
@@ -118,10 +118,10 @@ def morris_points(case, dirs):
                 error, status = math.nan, status if status != "ok" else ("no series" if not r.series else "fit failed")
             else:
                 error, note = abs(fit.period / reference[0] - 1), f"T {fit.period:.4g}, fit residual {fit.rms_relative:.2g}"
-        flagged = flags_text(r)  # a run flagged unstable or not oscillating has no error to rank (reports/run_flags.py)
-        if status == "ok" and ("unstable" in flagged or "no oscillation" in flagged):
+        flagged = run_flags(r) or []  # a run flagged unstable or not oscillating has no error to rank (reports/run_flags.py)
+        if status == "ok" and any(f.startswith(("unstable", "no oscillation")) for f in flagged):
             status = "flagged"
-        note = "; ".join(x for x in (note, "" if flagged == "–" else flagged) if x)
+        note = "; ".join([note] * bool(note) + flagged)
         used = (usage(r.folder) or {}) if per_folder[r.folder] == 1 else {}
         meta = {"t_end": f"{r.num('t_final'):g}", "mu": f"{r.mu:g}", "niceness": used.get("niceness"),
                 "load": max(used.get("load_average_start", 0), used.get("load_average_end", 0)) if used else None}
