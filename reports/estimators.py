@@ -1,6 +1,7 @@
 """Estimates from the sampled series of a run, each with its uncertainty, for every report section, the README and the
 gates that read series: the time mean with its standard error by batch means, the period of an oscillation from a
-damped-sinusoid fit and from crossings of the mean (their difference reported as a systematic uncertainty), and the
+damped-sinusoid fit and from crossings of the mean (their difference reported as a systematic uncertainty), the rms
+of a residual with its sampling uncertainty, and the
 same rules as solver/analysis/series_estimates.hpp (`sphst analyse`; test_reports checks both on the numbers
 verification/test_analysis.cpp checks the C++ on).
 
@@ -65,6 +66,22 @@ def batch_mean(samples, batches=5):
 def time_mean(t, y, start):
     """The batch mean of y over the samples at t >= start, as an Estimate."""
     return Estimate(*batch_mean(float(v) for s, v in zip(t, y) if s >= start))
+
+
+def rms_estimate(residual, systematic=0.0):
+    """The rms of a sampled residual (an rms error over the samples of a run) as an Estimate. Its error is the
+    sampling's: the larger change of the rms when only every other sample is kept (the even or the odd ones), what
+    halving the sampling does and so a bound on what a finer one would still do (for a smooth residual it falls
+    as the spacing squared, for noise it is the rms's own sampling noise); `systematic` the spread of other
+    estimators of the same rms (None below four samples)."""
+    r = np.asarray(residual, dtype=float)
+    if len(r) == 0:
+        return Estimate(math.nan)
+    rms = float(np.sqrt(np.mean(r ** 2)))
+    if len(r) < 4:
+        return Estimate(rms, None, systematic)
+    error = max(abs(float(np.sqrt(np.mean(half ** 2))) - rms) for half in (r[0::2], r[1::2]))
+    return Estimate(rms, error, systematic)
 
 
 def crossings(t, y):

@@ -9,15 +9,19 @@ the plan's) and measure: `jump` (the pressure jump's time mean over the second h
 `period_viscous` or `period_inviscid` (the period of the deformation moment from crossings of its mean, against the
 exact viscous mode-2 period of a 2D rod, reference/viscous_rod.py, or the inviscid linear one), both on a
 morris_study run; `angles` (the three-phase lens: the largest relative error of its six triple-point angles against
-the Neumann triangle's, on a three_phase_study run with the equal coefficients). The tool reruns that configuration
+the Neumann triangle's, on a three_phase_study run with the equal coefficients); `rms_amplitude` (the capillary
+wave: the rms of (a - a_Prosperetti) / a0 over the samples, on a capillary_wave_study run; an error already, its
+reference 0). The tool reruns that configuration
 (the gate's own: same sampling, so a gate at the same commit measures the same number) and records
 
     error        the gate's measure / reference - 1
     uncertainty  its standard uncertainty: the standard error of the time mean (jump); the standard error of the
                  crossings' period (from its whole periods) and, as systematic, their period's difference from the damped fit's (period);
-                 the angle measurement's resolution 2 dx / R_min over sqrt 3, a uniform error's standard deviation (angles)
+                 the angle measurement's resolution 2 dx / R_min over sqrt 3, a uniform error's standard deviation (angles);
+                 the sampling's and, as systematic, the table's interpolation, the amplitude measure's error at t = 0 and
+                 the periodic box's own departure from Prosperetti (rms_amplitude: the capillary-wave section's estimate)
     lower, upper the bounds: error within |error| + K x uncertainty of 0 on both sides (K = 3), except the lower bound
-                 0 of the angles (the largest of absolute errors) and of a period: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
+                 0 of the angles (the largest of absolute errors), of an rms and of a period: viscosity and a finite amplitude only lengthen the linear period, so a shorter period is
                  wrong whatever the resolution (this is what catches a doubled surface tension, 0.71 x the period)
 
 An improvement (a smaller |error|) always passes and, rewritten, tightens the bounds. Without --write the tool prints the
@@ -34,7 +38,7 @@ import pathlib
 import subprocess
 import sys
 
-from cases import CASES_DIR
+from cases import CASES_DIR, load_section
 from estimators import Estimate, period_from_crossings
 from morris_numbers import damped_fit, expected_jump, inviscid_period, jump_error_estimate, viscous_reference
 from morris_runs import read_runs
@@ -80,7 +84,7 @@ def lens_measure(row):
 
 def bounds(kind, error):
     half = abs(error.value) + K * error.uncertainty
-    return (0.0 if kind.startswith("period") or kind == "angles" else -half), half
+    return (0.0 if kind.startswith("period") or kind in ("angles", "rms_amplitude") else -half), half
 
 
 def run_gate(build, out, row):
@@ -89,6 +93,9 @@ def run_gate(build, out, row):
     if row["case"] == "three_phase":
         command = [str(build / "verification" / "three_phase_study"), str(folder), "--model", row["model"], "--resolution",
                    row["across"], "--sigmas", "equal", "--t-end", row["t_end"]]
+    elif row["case"] == "capillary_wave":
+        command = [str(build / "verification" / "capillary_wave_study"), str(folder), "--model", row["model"],
+                   "--resolution", row["across"], "--t-end", row["t_end"]]
     else:
         command = [str(build / "verification" / "morris_study"), row["case"], str(folder), "--model", row["model"],
                    "--resolution", row["across"], "--t-end", row["t_end"], "--study", "gate_baseline"] + \
@@ -100,6 +107,10 @@ def run_gate(build, out, row):
     if row["case"] == "three_phase":
         (summary,) = read_rows(folder / "neumann_lens_summary.csv")
         return (*lens_measure(summary), provenance)
+    if row["case"] == "capillary_wave":
+        capillary_wave = load_section("capillary_wave")
+        ((summary, series),) = capillary_wave.read_runs([folder]).values()
+        return 0.0, capillary_wave.rms_error_estimate(summary, series), provenance
     runs, _ = read_runs([folder], (row["case"],))
     (run,) = runs.values()
     return (*measure(run, row["measure"]), provenance)

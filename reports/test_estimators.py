@@ -15,7 +15,8 @@ from scipy.signal import lfilter
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from convergence import observed_order, order_text  # noqa: E402
-from estimators import Estimate, batch_mean, damped_fit, period_estimate, period_from_crossings, time_mean  # noqa: E402
+from estimators import (Estimate, batch_mean, damped_fit, period_estimate, period_from_crossings, rms_estimate,  # noqa: E402
+                        time_mean)
 from run_flags import flags  # noqa: E402
 
 
@@ -113,6 +114,30 @@ class PeriodFromCrossings(unittest.TestCase):
 
     def test_has_no_period_below_two_crossings(self):
         self.assertTrue(math.isnan(period_from_crossings([0, 1, 2, 3], [0, 1, 2, 3]).value))
+
+
+class RmsOfAResidual(unittest.TestCase):
+    def test_a_smooth_residual_lies_within_its_sampling_error_of_the_integral_rms(self):
+        # r = t on [0, 1], 101 samples with both ends: the mean of the squares is biased by the end weight, O(spacing);
+        # halving the sampling doubles the spacing and so moves the rms by about that bias again: the error bounds it
+        # and is not more than twice it
+        estimate = rms_estimate(np.linspace(0, 1, 101))
+        bias = abs(estimate.value - 1 / math.sqrt(3))
+        self.assertLessEqual(bias, estimate.error)
+        self.assertLessEqual(estimate.error, 2 * bias)
+
+    def test_for_white_noise_the_squared_error_is_the_variance_of_the_rms_on_average(self):
+        # rms of n N(0, 1) samples: var = 1 / (2 n) to first order; the even and the odd halves' rms differ from the
+        # whole's by +-(ms_even - ms_odd) / 4 to first order, whose variance is the same 1 / (2 n); over 400 series
+        # the ratio of the two estimated variances has a relative standard deviation of about sqrt(2 / 400 * 2) = 0.1
+        rng = np.random.default_rng(7)
+        estimates = [rms_estimate(rng.standard_normal(1000)) for _ in range(400)]
+        variance = np.var([e.value for e in estimates], ddof=1)
+        self.assertLess(abs(np.mean([e.error ** 2 for e in estimates]) / variance - 1), 3 * 0.1)
+
+    def test_carries_a_systematic_spread_and_has_no_error_below_four_samples(self):
+        self.assertEqual(rms_estimate([3.0, 4.0], 0.1), Estimate(math.sqrt(12.5), None, 0.1))
+        self.assertTrue(math.isnan(rms_estimate([]).value))
 
 
 class OrderWithItsUncertainty(unittest.TestCase):

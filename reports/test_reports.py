@@ -7,6 +7,7 @@ Morris numbers, and the capillary-wave section (orders, non-convergence). Run:
 /usr/bin/python3 -m unittest reports/test_reports.py
 """
 import json
+import math
 import os
 import pathlib
 import subprocess
@@ -14,6 +15,8 @@ import sys
 import tempfile
 import time
 import unittest
+
+import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
@@ -318,26 +321,41 @@ class Provenance(unittest.TestCase):
 
 
 class CapillaryWaveSection(unittest.TestCase):
-    """The capillary-wave section's summary on made-up summaries: the observed order between resolutions, runs to
-    different end times kept apart, and a plain sentence when a model's error does not fall."""
+    """The capillary-wave section's summary on made-up runs whose series are Prosperetti's curve plus a constant
+    offset (so the rms error is the offset, with no sampling error): the observed order with its uncertainty, a fall
+    within the uncertainty not resolved, runs to different end times kept apart, and a plain sentence when a model's
+    error does not fall."""
 
     def test_orders_and_a_model_that_does_not_converge(self):
         capillary_wave = cases.load_section("capillary_wave")
+        from analytic import prosperetti_amplitude
 
         def row(model, n, rms, t_end=1.0):
-            return ({"label": f"capillary_wave_{model}_quintic_hdx1.5_n{n}", "model": model, "resolution": str(n),
-                     "t_end": str(t_end), "status": "ok", "rms_error": str(rms), "amplitude_t0_error": "1e-4",
-                     "trough_time": "", "steps": "10", "wall_seconds": "1", "sigma": "1", "nu": "0.0182574",
-                     "a0": "0.01", "rms_doubled_sigma": "0.5"}, [])
+            summary = {"label": f"capillary_wave_{model}_quintic_hdx1.5_n{n}", "model": model, "resolution": str(n),
+                       "t_end": str(t_end), "status": "ok", "rms_error": str(rms), "amplitude_t0_error": "1e-4",
+                       "trough_time": "", "steps": "10", "wall_seconds": "1", "sigma": "1", "nu": "0.0182574",
+                       "a0": "0.01", "rms_doubled_sigma": "0.5"}
+            t = np.linspace(0, t_end, 50)
+            a = 0.01 * (prosperetti_amplitude(t, 1.0, **capillary_wave.parameters(summary)) + rms)
+            return summary, [{"t": str(ti), "amplitude": repr(ai), "max_speed": "0"} for ti, ai in zip(t, a)]
         runs = {(r[0]["label"], float(r[0]["t_end"])): r for r in
                 [row("csf", 32, 0.16), row("csf", 64, 0.04), row("stress", 32, 0.5), row("stress", 64, 0.8),
+                 row("singularity_free", 32, 0.0402), row("singularity_free", 64, 0.0400),
                  row("csf", 32, 0.2, t_end=2.0)]}
         md, _ = capillary_wave.summary(runs)
         text = "\n".join(md)
-        self.assertIn("| csf | 1 | 64 | 0.0400 | 2.00 |", text)  # log2(0.16 / 0.04)
-        self.assertIn("csf (to t = 1): rms error 0.1600, 0.0400 at 32, 64 per wavelength, converging (orders 2.00)", text)
-        self.assertIn("stress (to t = 1): rms error 0.5000, 0.8000 at 32, 64 per wavelength: does NOT converge", text)
-        self.assertIn("csf (to t = 2): rms error 0.2000 at 32 per wavelength only", text)
+        # the uncertainty: a(0)/a0 - 1 = 1e-4 and the box's own error at t_end 1 (no sampling error for an offset);
+        # the order log2(0.16 / 0.04) with hypot(u / 0.16, u / 0.04) / log 2
+        u = math.hypot(1e-4, capillary_wave.box_error_floor(runs[("capillary_wave_csf_quintic_hdx1.5_n32", 1.0)][0], 1.0))
+        order = f"2.00 ± {math.hypot(u / 0.16, u / 0.04) / math.log(2):.2g}"
+        self.assertIn(f"| csf | 1 | 64 | 0.0400 ± {u:.2g} | {order} |", text)
+        self.assertIn(f"csf (to t = 1): rms error 0.1600 ± {u:.2g}, 0.0400 ± {u:.2g} at 32, 64 per wavelength, converging "
+                      f"(orders {order})", text)
+        self.assertIn(f"singularity_free (to t = 1): rms error 0.0402 ± {u:.2g}, 0.0400 ± {u:.2g} at 32, 64 per wavelength: "
+                      "falling, but not by more than 2 uncertainties everywhere (orders not resolved)", text)
+        self.assertIn(f"stress (to t = 1): rms error 0.5000 ± {u:.2g}, 0.8000 ± {u:.2g} at 32, 64 per wavelength: does NOT "
+                      "converge", text)
+        self.assertIn("csf (to t = 2): rms error 0.2000 ± 0.0037 at 32 per wavelength only", text)
 
 
 class MadeBy(unittest.TestCase):

@@ -54,8 +54,17 @@ inline std::vector<std::map<std::string, std::string>> read_gate_file(const std:
 // The bound of `gate` for `model` in `file`; throws naming the file when it is missing.
 inline GateBound gate_bound(const std::filesystem::path& file, const std::string& gate, const std::string& model) {
   for (const auto& row : read_gate_file(file))
-    if (row.at("gate") == gate && row.at("model") == model)
-      return GateBound{std::stod(row.at("reference")), std::stod(row.at("lower")), std::stod(row.at("upper")), row.at("commit")};
+    if (row.at("gate") == gate && row.at("model") == model) {
+      const auto number = [&](const std::string& column) {
+        try {
+          return std::stod(row.at(column));
+        } catch (const std::exception&) {
+          throw std::runtime_error(file.string() + ": gate '" + gate + "', model '" + model + "': column '" + column +
+                                   "' is not a number ('" + row.at(column) + "'): write the baseline with reports/gate_baselines.py");
+        }
+      };
+      return GateBound{number("reference"), number("lower"), number("upper"), row.at("commit")};
+    }
   throw std::runtime_error(file.string() + ": no bound for gate '" + gate + "', model '" + model + "'");
 }
 

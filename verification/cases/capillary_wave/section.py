@@ -20,7 +20,8 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[3] / "reference"))
 from analytic import prosperetti_amplitude  # noqa: E402
-from convergence import observed_order  # noqa: E402
+from convergence import RESOLVED_SIGMAS, observed_order  # noqa: E402
+from estimators import Estimate, rms_estimate  # noqa: E402
 from figures import display_name, finish, plt  # noqa: E402
 from study_io import read_runs_of  # noqa: E402
 from report_layout import table_head  # noqa: E402
@@ -35,12 +36,37 @@ def read_runs(folders):
                         key=lambda row: (row["label"], float(row["t_end"])))
 
 
+def rms_error_estimate(row, series):
+    """The run's rms error (the study's, against the tabulated reference: what the gate measures) as an Estimate. Its
+    error is the sampling's (estimators.rms_estimate of the series against the closed form); its systematic part the
+    spread of other estimators and references: the rms against the closed form (reference/analytic.py) minus the
+    study's against the table (the table's interpolation); |a(0)/a0 - 1|, the amplitude measure's own error on the
+    exact initial interface; and the periodic box's own departure from Prosperetti's infinitely deep fluids
+    (box_error_floor). Below them the rms says nothing of the dynamics."""
+    stored = float(row["rms_error"])
+    if not series:
+        return Estimate(stored, note="no series")
+    t = np.array([float(s["t"]) for s in series])
+    measured = np.array([float(s["amplitude"]) for s in series]) / float(row["a0"])
+    sampled = rms_estimate(measured - prosperetti_amplitude(t, 1.0, **parameters(row)))
+    systematic = math.hypot(sampled.value - stored, float(row["amplitude_t0_error"]), box_error_floor(row, float(row["t_end"])))
+    return Estimate(stored, sampled.error, systematic)
+
+
 def observed_orders(errors):
-    """[(n_coarse, n_fine, order)] between successive resolutions of one model (convergence.observed_order; no
-    entry where there is no order)."""
+    """{n_fine: Order} between successive resolutions of one model, from {n: rms error Estimate}
+    (convergence.observed_order with the errors' uncertainties)."""
     ns = sorted(errors)
-    orders = [(a, b, observed_order(errors[a], errors[b], a, b).value) for a, b in zip(ns, ns[1:])]
-    return [(a, b, order) for a, b, order in orders if order is not None]
+    return {b: observed_order(errors[a].value, errors[b].value, a, b, errors[a].uncertainty, errors[b].uncertainty)
+            for a, b in zip(ns, ns[1:])}
+
+
+def order_cell(order):
+    if order is None:
+        return ""
+    if order.value is None:
+        return "not resolved" if order.reason.startswith("not resolved") else "none"
+    return f"{order.value:.2f}" + ("" if order.uncertainty is None else f" ± {order.uncertainty:.2g}")
 
 
 def by_model(runs):
@@ -101,8 +127,11 @@ def summary(runs):
            f"in both fluids, nu = {p['nu']:.5f} (Laplace number {1 / p['nu'] ** 2:.0f}), c = 10, quintic hdx 1.5, "
            f"omega0 = {omega0:.3f}, runs to t = {', '.join(f'{t:g}' for t in ends)}. The amplitude is the first sine mode of the band's indicator, "
            "(2/L) sum V sin(kx); the error is the rms over the samples of (a - a_Prosperetti) / a0 (reference/analytic.py, "
-           "tabulated in reference/data/prosperetti_capillary_wave.csv). Order: log(e_coarse / e_fine) / log(n_fine / n_coarse) "
-           "between successive resolutions, none where the error does not fall (reports/convergence.py). "
+           "tabulated in reference/data/prosperetti_capillary_wave.csv), ± its uncertainty: the sampling's (the larger change "
+           "when only every other sample is kept) and, as systematic, the rms against the closed form minus that against the "
+           "table, the amplitude measure's error at t = 0 and the box's own error below (reports/estimators.py). Order: log(e_coarse / e_fine) / "
+           "log(n_fine / n_coarse) between successive resolutions ± its propagated uncertainty, none where the error does not "
+           f"fall, not resolved where it falls by less than {RESOLVED_SIGMAS:g} uncertainties (reports/convergence.py). "
            f"Flags: {FLAGS_LEGEND}", "",
            *table_head("| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | flags "
                        "| steps | wall s |")]
@@ -110,29 +139,31 @@ def summary(runs):
     rank = {m: i for i, m in enumerate(MODELS)}
     for model, t_end in sorted(table, key=lambda key: (key[1], rank.get(key[0], len(MODELS)), key[0])):
         rows = table[(model, t_end)]
-        errors = {n: float(r["rms_error"]) for n, r in rows.items()}
-        orders = {b: order for _, b, order in observed_orders(errors)}
+        errors = {n: rms_error_estimate(r, runs[(r["label"], t_end)][1]) for n, r in rows.items()}
+        orders = observed_orders(errors)
         for n in sorted(rows):
             r = rows[n]
             trough = f"{float(r['trough_time']):.4f} ({float(r['trough_time_ref']):.4f})" if r["trough_time"] else "-"
             depth = f"{float(r['trough_amplitude']):.4f} ({float(r['trough_amplitude_ref']):.4f})" if r["trough_time"] else "-"
-            order = f"{orders[n]:.2f}" if n in orders else ""
             flagged = series_flags(r, runs[(r["label"], t_end)][1], capillary_speed(p["sigma"], 1.0, 1 / n))
-            md.append(f"| {model} | {t_end:g} | {n} | {errors[n]:.4f} | {order} | {float(r['amplitude_t0_error']):+.1e} | {trough} | "
-                      f"{depth} | {flagged} | {r['steps']} | {float(r['wall_seconds']):.0f} |")
+            md.append(f"| {model} | {t_end:g} | {n} | {errors[n].text('.4f')} | {order_cell(orders.get(n))} | "
+                      f"{float(r['amplitude_t0_error']):+.1e} | {trough} | {depth} | {flagged} | {r['steps']} | "
+                      f"{float(r['wall_seconds']):.0f} |")
         ns = sorted(errors)
-        falling = all(errors[a] > errors[b] for a, b in zip(ns, ns[1:]))
-        text = ", ".join(f"{errors[n]:.4f}" for n in ns)
+        text = ", ".join(errors[n].text(".4f") for n in ns)
+        where = f"at {', '.join(map(str, ns))} per wavelength"
         if len(ns) < 2:
-            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {ns[0]} per wavelength only (no order).")
-        elif falling:
-            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {', '.join(map(str, ns))} per wavelength, "
-                            "converging "
-                            f"(orders {', '.join(f'{o:.2f}' for o in orders.values())}).")
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} {where} only (no order).")
+        elif all(o.value is not None for o in orders.values()):
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} {where}, converging (orders "
+                            f"{', '.join(order_cell(o) for o in orders.values())}).")
+        elif all(errors[a].value > errors[b].value for a, b in zip(ns, ns[1:])):
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} {where}: falling, but not by more than "
+                            f"{RESOLVED_SIGMAS:g} uncertainties everywhere (orders "
+                            f"{', '.join(order_cell(o) for o in orders.values())}): convergence not resolved.")
         else:
-            findings.append(f"{model} (to t = {t_end:g}): rms error {text} at {', '.join(map(str, ns))} per wavelength: "
-                            "does NOT converge "
-                            "monotonically towards Prosperetti's solution.")
+            findings.append(f"{model} (to t = {t_end:g}): rms error {text} {where}: does NOT converge monotonically "
+                            "towards Prosperetti's solution.")
     findings += late_growth_sentences(runs)
     for t_end in ends:
         row = next(iter(next(rows for key, rows in table.items() if key[1] == t_end).values()))

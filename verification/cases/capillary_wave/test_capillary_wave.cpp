@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 
 #include "capillary_wave_case.hpp"
+#include "gate_bounds.hpp"
 #include "run/simulation.hpp"
 #include "setup/interface_wave_displacement.hpp"
 #include "setup/make_particles.hpp"
@@ -201,26 +203,51 @@ TEST(CapillaryWave, ReferenceTableAndFirstTrough) {
   EXPECT_FALSE(first_minimum({0, 1, 2}, {1, 0.5, 0.2}));
 }
 
-// The gate: CSF at 32 per wavelength to t = 0.6 (about one inviscid period), rms of
-// (a - a_Prosperetti) / a0 over the samples below 0.2. The bound comes from the study
-// (reports/results/capillary_wave, CSF to t = 0.6): rms 0.130 at 32 and 0.048 at 64 per
-// wavelength, falling at order 1.44 towards Prosperetti's curve (so the 32 error is discretisation,
-// mostly a period 8 % long: first trough at t = 0.329 against 0.305; 2.9 % at 64); 0.2 is the 32
-// error with a margin of half of it (the box's own error, the varicose mode's coth(pi), is 0.003).
-// A factor-2 sigma moves the reference itself by rms 0.55 over these samples (frequency times
-// sqrt 2), so a run with that force error would be at least 0.55 - 0.13 = 0.42 from it, beyond
-// the bound; the test checks the reference's shift against the bound plus the 32 error.
-TEST(CapillaryWave, GateAmplitudeFollowsProsperettiAt32PerWavelength) {
+// The gate: CSF at 32 per wavelength to t = 0.6 (about one inviscid period), the rms of
+// (a - a_Prosperetti) / a0 over the samples within the bound stored in gates.csv (written by
+// reports/gate_baselines.py from this configuration: the rms at that commit plus 3 times its
+// uncertainty, the box's own error and the amplitude measure's at t = 0 in it; lower bound 0, an
+// rms). The study shows the 32 error is discretisation (it falls at order 1.4 to 64 per wavelength),
+// mostly a period 8 % long.
+// Faults it must catch, planted: sigma doubled and halved (the reference kept at the scene's sigma:
+// the force is wrong, not the scene), and the viscous term dropped (viscosity "none": the wave
+// then decays only numerically, while Prosperetti's decays by e^(-2 nu k^2 t)).
+const std::filesystem::path gates_file = std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/capillary_wave/gates.csv";
+
+CapillaryWaveConfig gate_config(std::vector<std::string> overrides = {}) {
   CapillaryWaveConfig c = config_at(32);
   c.t_end = 0.6;
-  const CapillaryWaveResult r = run_capillary_wave(c);
-  ASSERT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
-  const ProsperettiTable table(ProsperettiTable::default_file());
-  const double rms = rms_amplitude_error(r, table), doubled = rms_doubled_sigma_difference(r, table);
-  std::printf("%s: rms (a - a_ref)/a0 = %.4f (bound 0.2); 2 sigma moves the reference by %.4f; %ld steps\n",
-              c.label().c_str(), rms, doubled, r.steps);
-  EXPECT_LT(rms, 0.2);
-  EXPECT_GT(doubled, 0.2 + 0.13);
+  c.overrides = std::move(overrides);
+  return c;
+}
+
+// The rms error of a run against the reference of the scene's own sigma and nu (1, sqrt(1/3000)).
+double gate_rms(const CapillaryWaveConfig& c) {
+  CapillaryWaveResult r = run_capillary_wave(c);
+  EXPECT_FALSE(r.blown_up) << c.label() << ": " << r.blow_up_reason;
+  r.sigma = 1.0, r.nu = std::sqrt(1.0 / 3000);  // a planted fault is the solver's: compare with the scene's reference
+  return rms_amplitude_error(r, ProsperettiTable(ProsperettiTable::default_file()));
+}
+
+TEST(CapillaryWave, GateAmplitudeFollowsProsperettiAt32PerWavelength) {
+  const cases::GateBound bound = cases::gate_bound(gates_file, "amplitude_rms", "csf");
+  const double rms = gate_rms(gate_config());
+  std::printf("rms (a - a_ref)/a0 = %.4f, bound [%g, %g] (baseline at %s)\n", rms, bound.lower, bound.upper,
+              bound.commit.c_str());
+  EXPECT_TRUE(bound.error_holds(rms)) << rms;
+}
+
+TEST(CapillaryWave, GateCatchesAWrongSigmaAndADroppedViscosity) {
+  const cases::GateBound bound = cases::gate_bound(gates_file, "amplitude_rms", "csf");
+  const std::vector<std::vector<std::string>> faults = {
+      {"physics.surface_tension.sigma=2"},
+      {"physics.surface_tension.sigma=0.5"},
+      {"physics.viscosity=\"none\"", "phase.0.mu=0", "phase.1.mu=0"}};
+  for (const auto& fault : faults) {
+    const double rms = gate_rms(gate_config(fault));
+    std::printf("%s: rms %.4f\n", fault[0].c_str(), rms);
+    EXPECT_FALSE(bound.error_holds(rms)) << fault[0] << ": rms " << rms;
+  }
 }
 
 }  // namespace
