@@ -1,6 +1,9 @@
 """The observed order of convergence between two resolutions, for every report section: one formula, one rule for
-when there is no order to quote, and its uncertainty from the errors' when they are known."""
+when there is no order to quote, and its uncertainty from the errors' when they are known; and the order fitted over
+several resolutions with the standard error of the fit."""
 import math
+
+import numpy as np
 from typing import NamedTuple, Optional
 
 RESOLVED_SIGMAS = 2.0  # a change between two errors smaller than this many standard uncertainties is not resolved
@@ -48,3 +51,23 @@ def order_text(e_coarse, e_fine, n_coarse, n_fine, digits=".3g", u_coarse=None, 
     if order.value is None:
         return f"none ({order.reason})"
     return format(order.value, digits) + (f" ± {order.uncertainty:.2g}" if order.uncertainty is not None else "")
+
+
+def fitted_order(spacings, errors):
+    """The least-squares slope p of log|e| against log dx over the levels (e ~ dx^p: p > 0 converges), with its
+    standard error from the scatter of the points about the line, sqrt(sum r^2 / (n - 2) / sum (x - mean x)^2) (how
+    far the errors are from one power law; None below three levels). Levels whose error is 0 or not finite are left
+    out. "not resolved" when |p| is within RESOLVED_SIGMAS standard errors of 0."""
+    points = [(math.log(d), math.log(abs(e))) for d, e in zip(spacings, errors) if math.isfinite(e) and e != 0]
+    if len(points) < 2:
+        return Order(None, "fewer than two levels with an error")
+    x, y = (np.array(v) for v in zip(*points))
+    slope, intercept = np.polyfit(x, y, 1)
+    uncertainty = None
+    if len(points) >= 3:
+        residual = y - (slope * x + intercept)
+        uncertainty = float(math.sqrt(np.sum(residual ** 2) / (len(points) - 2) / np.sum((x - x.mean()) ** 2)))
+        if abs(slope) <= RESOLVED_SIGMAS * uncertainty:
+            return Order(None, f"not resolved: the fitted slope {slope:.2g} is within {RESOLVED_SIGMAS:g} x its standard "
+                               f"error {uncertainty:.2g} of 0", uncertainty)
+    return Order(float(slope), "", uncertainty)

@@ -14,7 +14,7 @@ import numpy as np
 from scipy.signal import lfilter
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from convergence import observed_order, order_text  # noqa: E402
+from convergence import fitted_order, observed_order, order_text  # noqa: E402
 from estimators import (Estimate, batch_mean, damped_fit, period_estimate, period_from_crossings, rms_estimate,  # noqa: E402
                         time_mean)
 from run_flags import flags  # noqa: E402
@@ -159,6 +159,29 @@ class OrderWithItsUncertainty(unittest.TestCase):
 
     def test_without_uncertainties_the_order_is_as_before(self):
         self.assertEqual(observed_order(0.1, 0.025, 25, 50), (2.0, "", None))
+
+
+class FittedOrder(unittest.TestCase):
+    def test_an_exact_power_law_has_its_order_and_no_scatter(self):
+        dx = [0.04, 0.02, 0.01, 0.005]
+        order = fitted_order(dx, [3 * d ** 1.5 for d in dx])
+        self.assertAlmostEqual(order.value, 1.5, places=12)
+        self.assertLess(order.uncertainty, 1e-12)
+
+    def test_the_standard_error_is_the_textbook_slope_error_of_the_scatter(self):
+        # log e = 2 log dx + (+d, -d, -d, +d): residuals about the fitted line give the slope's standard error
+        # sqrt(sum r^2 / (n - 2) / Sxx); here the perturbation is symmetric about the centre, so the slope stays 2
+        dx = np.array([0.04, 0.02, 0.01, 0.005])
+        d = 0.1
+        order = fitted_order(dx, dx ** 2 * np.exp([d, -d, -d, d]))
+        x = np.log(dx)
+        self.assertAlmostEqual(order.value, 2.0, places=12)
+        self.assertAlmostEqual(order.uncertainty, math.sqrt(4 * d ** 2 / 2 / np.sum((x - x.mean()) ** 2)), places=12)
+
+    def test_a_flat_noisy_error_is_not_resolved_and_two_levels_have_no_error(self):
+        self.assertIsNone(fitted_order([0.04, 0.02, 0.01], [1.0, 1.2, 0.9]).value)
+        self.assertIsNone(fitted_order([0.04, 0.02], [4.0, 1.0]).uncertainty)
+        self.assertAlmostEqual(fitted_order([0.04, 0.02], [4.0, 1.0]).value, 2.0, places=12)
 
 
 class EstimateText(unittest.TestCase):

@@ -22,6 +22,7 @@ from collections import defaultdict
 
 from figures import display_name, finish, plt  # noqa: E402
 
+from convergence import fitted_order  # noqa: E402
 from study_io import read_rows  # noqa: E402
 from report_layout import table_head  # noqa: E402
 
@@ -117,10 +118,15 @@ def table(rows, orders, normal, curvature):
             key = (o["arrangement"], o["kernel"], o["series"], o["series_hdx_normal"])
             steps[key][o["metric"]].append(o)
         for key, by_metric in steps.items():
+            levels = sorted((r for r in chosen if (r["arrangement"], r["kernel"], r["series"], r["series_hdx_normal"]) == key
+                             and r["series_hdx_curvature"] == key[3] and r["subset"] == subset),
+                            key=lambda r: -float(r["dx"]))
             for metric, items in by_metric.items():
-                # the fit spans every level: its dx_coarse/dx_fine are the ends of the series
+                # the study's fit spans every level (its dx_coarse/dx_fine are the series' ends); refitted here with
+                # its standard error from the levels' errors
                 ends = max(items, key=lambda o: float(o["dx_coarse"]) / float(o["dx_fine"]))
-                fits[key][metric] = (float(ends["order"]), [float(o["order"]) for o in items if o is not ends])
+                fit = fitted_order([float(r["dx"]) for r in levels], [relative(r, metric) for r in levels])
+                fits[key][metric] = (fit, [float(o["order"]) for o in items if o is not ends])
         for arrangement in ("lattice", "jitter0.1", "jitter0.2", "rings"):
             for kernel in ("quintic", "cubic"):
                 for series in ("fixed_hdx", "fixed_h"):
@@ -130,12 +136,25 @@ def table(rows, orders, normal, curvature):
                             continue
                         cells = []
                         for metric, _ in METRICS:
-                            fit, pairs = f.get(metric, (float("nan"), []))
-                            cells.append(f"{fit:.2f} ({', '.join(f'{p:.1f}' for p in pairs)})")
+                            fit, pairs = f.get(metric, (None, []))
+                            cells.append(f"{fit_text(fit)} ({', '.join(f'{p:.1f}' for p in pairs)})")
                         lines.append(f"| {arrangement} | {kernel} | {series} | {hdx} | " + " | ".join(cells) + " |")
         lines.append("")
-    lines.append("Orders: the fit over all levels, then (in brackets) the order between successive levels.")
+    lines.append("Orders: the least-squares fit of log error against log dx over all levels ± its standard error (the "
+                 "scatter of the levels about one power law; reports/convergence.py fitted_order; \"not resolved\" within "
+                 "2 standard errors of 0), then (in brackets) the order between successive levels. The errors are exact for "
+                 "their arrangement (a deterministic computation: round-off only); a jittered arrangement is one "
+                 "realisation (one seed), whose spread over seeds is not measured here.")
     return lines
+
+
+def fit_text(order):
+    """A fitted order as 'p ± SE', 'not resolved (p ± SE)' or '–' (reports/convergence.py fitted_order)."""
+    if order is None:
+        return "–"
+    if order.value is None:
+        return f"not resolved (± {order.uncertainty:.2g})" if order.uncertainty is not None else "–"
+    return f"{order.value:.2f}" + (f" ± {order.uncertainty:.2g}" if order.uncertainty is not None else "")
 
 
 def read_study(folder, eps=EPS):
