@@ -114,8 +114,8 @@ class Reuse(unittest.TestCase):
         self.assertFalse(make_report.reusable(entry, tmp, folder, make_report.PLANS['full']))
 
 
-def run(config, n, error, wall, work=None, cpu=None):
-    return accuracy_cost.point(config, n, error, wall, wall if work is None else work, "ok", cpu)
+def run(config, n, error, wall, work=None, cpu=None, u=None):
+    return accuracy_cost.point(config, n, error, wall, wall if work is None else work, "ok", cpu, u=u)
 
 
 class AccuracyCost(unittest.TestCase):
@@ -153,6 +153,18 @@ class AccuracyCost(unittest.TestCase):
         accuracy_cost.mark_convergence(runs)
         verdict = {p["config"]: p["converging"] for p in runs}
         self.assertEqual(verdict, {("a",): True, ("b",): False, ("c",): False, ("d",): False, ("e",): False})
+
+    def test_a_fall_within_the_uncertainty_is_not_convergence_and_does_not_reach_a_target(self):
+        # h falls from 0.10 to 0.09 with uncertainties 0.004 each: 0.01 < 2 hypot(0.004, 0.004) = 0.0113, not resolved;
+        # i falls by the same with 0.003 each: 0.01 > 0.0085, resolved
+        runs = [run("h", 25, 0.10, 1.0, u=0.004), run("h", 50, 0.09, 8.0, u=0.004),
+                run("i", 25, 0.10, 1.0, u=0.003), run("i", 50, 0.09, 8.0, u=0.003)]
+        accuracy_cost.mark_convergence(runs)
+        self.assertEqual({p["config"]: p["converging"] for p in runs}, {("h",): False, ("i",): True})
+        # 0.09 + 2 x 0.004 = 0.098 reaches 0.1, 0.10 + 0.008 does not; an exact 0.1 reaches it
+        self.assertEqual(accuracy_cost.cheapest(runs[:2], 0.1, "wall")["n"], 50)
+        self.assertEqual(accuracy_cost.cheapest([run("j", 25, 0.1, 1.0, u=0.0)], 0.1, "wall")["n"], 25)
+        self.assertEqual(accuracy_cost.error_text(runs[0]), "10.00% ± 0.4 %")
 
     def test_a_configuration_with_a_blown_up_run_does_not_converge(self):
         # Its ok runs alone would fall (0.1 at 25, 0.02 at 100), but the run at 50 blew up (its error is not used).

@@ -44,7 +44,8 @@ from figures import display_name, finish, plt  # noqa: E402
 
 import cases  # noqa: E402
 import make_report  # noqa: E402
-from morris_numbers import damped_fit, run_flags, viscous_reference  # noqa: E402
+from convergence import RESOLVED_SIGMAS, observed_order  # noqa: E402
+from morris_numbers import damped_fit, jump_error_estimate, run_flags, viscous_reference  # noqa: E402
 from morris_runs import read_runs  # noqa: E402
 from report_layout import demote, table_head  # noqa: E402
 from study_io import read_record, read_rows  # noqa: E402
@@ -93,11 +94,12 @@ def usage(folder):
         return None
 
 
-def point(config, n, error, wall, work, status, cpu=None, note="", meta=None):
-    """One configuration at one resolution: config (the scheme without the resolution), n, error, costs, status;
-    meta: what the section's text quotes (t_end, mu; the runner's niceness and load average)."""
-    return {"config": tuple(config), "n": n, "error": error, "wall": wall, "work": work, "status": status, "cpu": cpu,
-            "note": note, "meta": meta or {}}
+def point(config, n, error, wall, work, status, cpu=None, note="", meta=None, u=None):
+    """One configuration at one resolution: config (the scheme without the resolution), n, error and its standard
+    uncertainty u (None: unknown; 0: a deterministic value), costs, status; meta: what the section's text quotes
+    (t_end, mu; the runner's niceness and load average)."""
+    return {"config": tuple(config), "n": n, "error": error, "u": u, "wall": wall, "work": work, "status": status,
+            "cpu": cpu, "note": note, "meta": meta or {}}
 
 
 def morris_points(case, dirs):
@@ -108,16 +110,19 @@ def morris_points(case, dirs):
     for r in (r for r in runs.values() if r.case == case):
         config = (r.row["model"], r.row["kernel"], float(r.row["hdx"]))
         work = r.num("steps") * r.num("particles")
-        status, note = r.row["status"], ""
+        status, note, u = r.row["status"], "", None
         if case == "equilibrium_rod":
             error = abs(r.num("pressure_jump") / r.num("pressure_jump_expected") - 1)
+            u = jump_error_estimate(r).uncertainty if r.series else None
         else:
             fit = damped_fit(r) if status == "ok" else None
             reference = viscous_reference(r)
             if fit is None or reference is None:
                 error, status = math.nan, status if status != "ok" else ("no series" if not r.series else "fit failed")
             else:
-                error, note = abs(fit.period / reference[0] - 1), f"T {fit.period:.4g}, fit residual {fit.rms_relative:.2g}"
+                relative = fit.estimate.scaled(1 / reference[0], -1.0)
+                error, u = abs(relative.value), relative.uncertainty
+                note = f"T {fit.period:.4g}, fit residual {fit.rms_relative:.2g}"
         flagged = run_flags(r) or []  # a run flagged unstable or not oscillating has no error to rank (reports/run_flags.py)
         if status == "ok" and any(f.startswith(("unstable", "no oscillation")) for f in flagged):
             status = "flagged"
@@ -125,7 +130,7 @@ def morris_points(case, dirs):
         used = (usage(r.folder) or {}) if per_folder[r.folder] == 1 else {}
         meta = {"t_end": f"{r.num('t_final'):g}", "mu": f"{r.mu:g}", "niceness": used.get("niceness"),
                 "load": max(used.get("load_average_start", 0), used.get("load_average_end", 0)) if used else None}
-        out.append(point(config, r.n, error, r.num("wall_seconds"), work, status, used.get("cpu_seconds"), note, meta))
+        out.append(point(config, r.n, error, r.num("wall_seconds"), work, status, used.get("cpu_seconds"), note, meta, u))
     return out
 
 
@@ -146,7 +151,7 @@ def circle_points(case, dirs):
         error = abs(float(r["kappa_l2"] if case == "circle" else r["kappa_mean_error"])) / scale
         out.append(point((r["curvature"], r["kernel"], float(r["hdx_normal"])), round(1 / float(r["dx"])), error,
                          float(r["wall_seconds"]), float(r["pairs_normal"]) + float(r["pairs_curvature"]), "ok",
-                         float(r["cpu_seconds"])))
+                         float(r["cpu_seconds"]), u=0.0))  # one deterministic evaluation: exact up to round-off
     return out
 
 
@@ -164,18 +169,27 @@ def pareto(runs, cost):
     return front
 
 
+def reaches(p, target):
+    """The run's error is below the target by more than RESOLVED_SIGMAS of its uncertainties (an unknown one taken as
+    0): an error within its noise of the target is not known to reach it."""
+    return p["error"] + RESOLVED_SIGMAS * (p["u"] or 0.0) <= target
+
+
 def cheapest(runs, target, cost):
-    """The cheapest run whose error is at most target (None when none reaches it)."""
-    return min((p for p in runs if p["error"] <= target), key=lambda p: (p[cost], p["error"]), default=None)
+    """The cheapest run that reaches the target (None when none does)."""
+    return min((p for p in runs if reaches(p, target)), key=lambda p: (p[cost], p["error"]), default=None)
 
 
 def mark_convergence(runs):
-    """p["converging"]: the error of its configuration falls at every refinement (and there is one); a
+    """p["converging"]: the error of its configuration falls at every refinement (and there is one) by more than
+    RESOLVED_SIGMAS of the two errors' uncertainties (convergence.observed_order resolves an order there); a
     configuration with a run that blew up or has no error at some resolution does not converge."""
     for p in runs:
-        errors = [q["error"] if q["status"] == "ok" else math.nan
-                  for q in sorted(runs, key=lambda q: q["n"]) if q["config"] == p["config"]]
-        p["converging"] = len(errors) > 1 and all(b < a for a, b in zip(errors, errors[1:]))
+        chain = [q for q in sorted(runs, key=lambda q: q["n"]) if q["config"] == p["config"]]
+        p["converging"] = len(chain) > 1 and all(
+            a["status"] == "ok" and b["status"] == "ok"
+            and observed_order(a["error"], b["error"], a["n"], b["n"], a["u"], b["u"]).value is not None
+            for a, b in zip(chain, chain[1:]))
 
 
 def describe_config(config, case):
@@ -208,8 +222,8 @@ def target_rows(ok, case, time):
         if by_time is None:
             rows.append(f"| {label} | none reaches it | | | | | |")
             continue
-        rows.append(f"| {label} | {describe(by_time, case)} | {by_time['error']:.2%} | {seconds(by_time[time])} | "
-                    f"{describe(by_work, case)} | {by_work['error']:.2%} | {by_work['work']:.3g} |")
+        rows.append(f"| {label} | {describe(by_time, case)} | {error_text(by_time)} | {seconds(by_time[time])} | "
+                    f"{describe(by_work, case)} | {error_text(by_work)} | {by_work['work']:.3g} |")
     return rows
 
 
@@ -229,6 +243,13 @@ def seconds(value):
 
 def finite(p):
     return p["error"] == p["error"]
+
+
+def error_text(p):
+    """The error in percent ± its uncertainty ('–' without an error; no ± for a deterministic or unknown one)."""
+    if not finite(p):
+        return "–"
+    return f"{p['error']:.2%}" + (f" ± {100 * p['u']:.2g} %" if p["u"] else "")
 
 
 def joined(runs, key):
@@ -296,8 +317,7 @@ def case_section(case, runs, stem, out):
                         "table lists those on either Pareto front (every run, converging configurations only), the finest "
                         f"run of each converging configuration and any without an error; all are in `{stem}.csv`.", ""]
     for p in shown:
-        error = f"{p['error']:.2%}" if finite(p) else "–"
-        cells = [describe(p, case), error, seconds(p["wall"]), f"{p['work']:.3g}"]
+        cells = [describe(p, case), error_text(p), seconds(p["wall"]), f"{p['work']:.3g}"]
         cells += [seconds(p["cpu"]) if p["cpu"] is not None else "–"] if cpu else []
         cells += [p["status"], "yes" if p.get("converging") else "no", "yes" if describe(p, case) in front else ""]
         cells += [p["note"]] if notes else []
@@ -310,13 +330,14 @@ MAX_ROWS = 60  # a longer table of runs is cut to its informative rows (all of t
 
 
 def write_csv(runs, case, front, path):
-    """Every point of the case: configuration, resolution, error, costs, status, convergence, front."""
+    """Every point of the case: configuration, resolution, error and its uncertainty, costs, status, convergence, front."""
     with open(path, "w", newline="") as f:
         out = csv.writer(f)
-        out.writerow(["configuration", "n", "error", "wall_seconds", "cpu_seconds", CASES[case].work.replace(" ", "_"),
+        out.writerow(["configuration", "n", "error", "uncertainty", "wall_seconds", "cpu_seconds", CASES[case].work.replace(" ", "_"),
                       "status", "converging", "on_front", "note"])
         for p in runs:
-            out.writerow([describe_config(p["config"], case), p["n"], f"{p['error']:.6g}", f"{p['wall']:.6g}",
+            out.writerow([describe_config(p["config"], case), p["n"], f"{p['error']:.6g}",
+                          "" if p["u"] is None else f"{p['u']:.6g}", f"{p['wall']:.6g}",
                           "" if p["cpu"] is None else f"{p['cpu']:.6g}", f"{p['work']:.6g}", p["status"],
                           int(bool(p.get("converging"))), int(describe(p, case) in front), p["note"]])
 
@@ -365,8 +386,12 @@ INTRODUCTION = [
     "(OMP_NUM_THREADS=1); the CPU seconds of the run's process where they were recorded (make_report's runner saves them "
     "in usage.json; the circle's study measures them itself), else its wall seconds. The machine-independent cost is "
     "particle-steps (steps × particles to the same simulated time) for the drops, the neighbour pairs of the normal and "
-    "curvature supports for the circle. A configuration converges when its error falls at every refinement; the lucky "
-    "coarse points of the others are drawn hollow and tabulated apart.", ""]
+    "curvature supports for the circle. Each error carries its standard uncertainty (the jump's batch-means standard "
+    "error; the fitted period's standard error with its difference from the crossings' period; none for the circle's "
+    "deterministic evaluations). A configuration converges when its error falls at every refinement by more than "
+    f"{RESOLVED_SIGMAS:g} uncertainties (reports/convergence.py); the lucky coarse points of the others are drawn "
+    f"hollow and tabulated apart. A run reaches a target error when its error is below it by {RESOLVED_SIGMAS:g} "
+    "uncertainties.", ""]
 
 
 def of_study(study, folders):
