@@ -78,6 +78,16 @@ def stored_results(results_dir):
     return found
 
 
+def case_folders(stored, record, results, case):
+    """The stored results of a record that are its case's: those in the case's stored-results folder (a measurement
+    elsewhere, such as a speed session's runs of the same program and record, is neither shown in the case's section
+    nor replaced by its regeneration)."""
+    if not results:
+        return []
+    home = (pathlib.Path(results) / cases.case(case).results).resolve()
+    return [d for d in stored.get(record, []) if home == d.resolve() or home in d.resolve().parents]
+
+
 def reusable(study, build, directory, plan):
     """A complete result of the same command, newer than the program and the study's inputs."""
     record = read_record(directory)
@@ -377,7 +387,7 @@ def main():
     for study in plan_studies:  # in plan order
         by_record.setdefault(study.record_name(plan.quick), []).append(study)
     for record, studies in by_record.items():
-        folders = stored.get(record, [])
+        folders = case_folders(stored, record, results, studies[0].case)
         if folders and not (args.regenerate and freshness([read_record(d) for d in folders], fingerprint) == "stale"):
             for directory in folders:
                 used[f"{record} ({directory.name})"] = ("stored", directory, studies[0].group)
@@ -425,7 +435,7 @@ def main():
     section_dirs = {}  # {case: its result folders}
     for study in plan_studies:
         record = study.record_name(plan.quick)
-        directories = [out / "studies" / study.name] if record in replaced else stored.get(record, [])
+        directories = [out / "studies" / study.name] if record in replaced else case_folders(stored, record, results, study.case)
         section_dirs.setdefault(study.case, [])
         section_dirs[study.case] += [d for d in directories if d not in section_dirs[study.case]]
     for old in [p for pattern in ("*.md", "*.png", "*.csv", "*.html") for p in out.glob(pattern)]:
