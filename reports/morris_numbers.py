@@ -10,7 +10,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"
 import analytic  # noqa: E402
 from convergence import order_text  # noqa: E402
 from estimators import Estimate, period_estimate, time_mean  # noqa: E402
-from run_flags import capillary_speed, flags  # noqa: E402
+from run_flags import capillary_speed, flags, resolution_growth  # noqa: E402
 
 try:
     from viscous_rod import viscous_rod_mode  # noqa: E402
@@ -140,15 +140,29 @@ def fit_period_error(run):
 OSCILLATING_CASES = ("oscillating_rod", "oscillating_sphere", "density_ratio_oscillating_drop")
 
 
+STATIC_CASES = ("equilibrium_rod", "static_sphere", "density_ratio_static_drop")  # an equilibrium from the start
+
+
+def late_speed(run):
+    """The time mean of the largest speed over the second half of the run, with its batch-means standard error."""
+    return time_mean(run.series["t"], run.series["max_speed"], 0.5 * run.num("t_final"))
+
+
 def run_flags(run):
-    """The run's flags (reports/run_flags.py: unstable, late growth, no oscillation); None without series."""
+    """The run's flags (reports/run_flags.py: unstable, late growth, no oscillation, and for a static case speed
+    growing with resolution against its coarser run); None without series."""
     if not run.series:
         return None
     oscillating = run.case in OSCILLATING_CASES
     fit = damped_fit(run) if oscillating else None
-    return flags(run.series["t"], run.series["max_speed"], run.num("t_final"), run.row["status"],
-                 capillary_speed(run.num("sigma"), min(run.rho_in, run.rho_out), run.num("dx")),
-                 run.series["deformation"] if oscillating else None, (fit.amplitude, fit.damping, fit.period) if fit else None)
+    found = flags(run.series["t"], run.series["max_speed"], run.num("t_final"), run.row["status"],
+                  capillary_speed(run.num("sigma"), min(run.rho_in, run.rho_out), run.num("dx")),
+                  run.series["deformation"] if oscillating else None, (fit.amplitude, fit.damping, fit.period) if fit else None)
+    coarse = run.coarser
+    if run.case in STATIC_CASES and coarse is not None and coarse.series and "ok" == run.row["status"] == coarse.row["status"]:
+        growth = resolution_growth(coarse.n, late_speed(coarse), run.n, late_speed(run))
+        found += [growth] if growth else []
+    return found
 
 
 def flags_text(run):

@@ -35,6 +35,7 @@ class Run:
     row: dict                                    # the summary row, as strings
     series: dict = field(default_factory=dict)   # series column -> np.ndarray ({} when missing)
     folder: pathlib.Path = None                  # the study folder it was read from
+    coarser: "Run" = field(default=None, repr=False, compare=False)  # the same configuration's next coarser run
 
     def num(self, key):
         value = self.row[key]
@@ -164,9 +165,18 @@ def read_folder(folder, notes, cases=CASES):
 
 
 def read_runs(dirs, cases=CASES):
+    """({Run.key: Run}, notes) of the folders, a later folder's run of a key replacing an earlier one's; each run
+    linked to the next coarser run of its configuration (Run.coarser)."""
     runs, notes = {}, []
     for d in dirs:
         runs.update(read_folder(pathlib.Path(d), notes, cases))
+    configurations = defaultdict(list)
+    for run in runs.values():
+        configurations[(run.case, run.model, run.mu)].append(run)
+    for chain in configurations.values():
+        chain.sort(key=lambda r: r.n)
+        for coarse, fine in zip(chain, chain[1:]):
+            fine.coarser = coarse
     return runs, notes
 
 

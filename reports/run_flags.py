@@ -9,11 +9,17 @@ run in every table of the drop cases:
 - no oscillation (oscillating cases): the damped-sinusoid fit failed, its amplitude is below NO_OSCILLATION_FRACTION
   of the largest deformation |D| of the run, or its mode decays by more than OVERDAMPED_DECAY within one period
   (gamma T > ln 100: damping near or beyond critical, gamma ~ omega, where a mode relaxes instead of oscillating):
-  D went somewhere and stayed (locked particles).
+  D went somewhere and stayed (locked particles);
+- speed grows with resolution (static cases, against the next coarser run of the same configuration): the time mean
+  of the largest speed over the second half exceeds the coarser run's by more than RESOLVED_SIGMAS of their combined
+  batch-means standard errors: the spurious currents of an equilibrium do not fall as the particles refine, so
+  they are not discretisation error on its way out.
 """
 import math
 
 import numpy as np
+
+from convergence import RESOLVED_SIGMAS
 
 LATE_GROWTH_FACTOR = 2.0
 NO_OSCILLATION_FRACTION = 0.1
@@ -23,7 +29,9 @@ FLAGS_LEGEND = (f"*unstable*: blown up, or a particle faster than the capillary 
                 f"growth*: the largest speed over the last 20 % of the run above {LATE_GROWTH_FACTOR:g} × that over the "
                 f"middle 20 %; *no oscillation* (oscillating cases): no damped-sinusoid fit, its amplitude below "
                 f"{NO_OSCILLATION_FRACTION:g} of the largest abs(D), or its mode decaying more than ×{OVERDAMPED_DECAY:g} "
-                "in a period (near or beyond critical damping) (reports/run_flags.py).")
+                "in a period (near or beyond critical damping); *speed grows with resolution* (static cases): the mean "
+                "largest speed over the second half above the next coarser run's by more than "
+                f"{RESOLVED_SIGMAS:g} standard errors (reports/run_flags.py).")
 
 
 def capillary_speed(sigma, rho_min, dx):
@@ -65,3 +73,15 @@ def series_flags(row, series_rows, speed_limit):
     speeds = [float(x["max_speed"]) for x in series_rows]
     t_end = float(row.get("t_final") or row["t_end"])
     return "; ".join(flags(t, speeds, t_end, row["status"], speed_limit)) or "–"
+
+
+def resolution_growth(coarse_n, coarse, fine_n, fine):
+    """The flag of a static run whose late speed (an estimators.Estimate: the time mean of the largest speed over the
+    second half) exceeds that of the coarser run of its configuration by more than RESOLVED_SIGMAS combined standard
+    errors; None when it does not (or an error is unknown)."""
+    if coarse.error is None or fine.error is None:
+        return None
+    if fine.value - coarse.value <= RESOLVED_SIGMAS * math.hypot(coarse.error, fine.error):
+        return None
+    return (f"speed grows with resolution (late mean max speed {coarse.text('.2g')} at {coarse_n} → {fine.text('.2g')} "
+            f"at {fine_n} across)")

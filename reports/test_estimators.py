@@ -17,7 +17,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from convergence import fitted_order, observed_order, order_text  # noqa: E402
 from estimators import (Estimate, batch_mean, damped_fit, period_estimate, period_from_crossings, rms_estimate,  # noqa: E402
                         time_mean)
-from run_flags import flags  # noqa: E402
+from run_flags import flags, resolution_growth  # noqa: E402
 
 
 def ar1(rng, n, phi):
@@ -209,6 +209,14 @@ class RunFlags(unittest.TestCase):
     def test_a_blow_up_or_a_speed_beyond_the_capillary_speed_is_unstable(self):
         self.assertEqual(flags(self.t, np.full_like(self.t, 0.01), 2.0, "blown_up", 5.0), ["unstable (blown up)"])
         self.assertTrue(flags(self.t, np.full_like(self.t, 6.0), 2.0, "ok", 5.0)[0].startswith("unstable (max speed 6"))
+
+    def test_a_late_speed_rising_with_resolution_beyond_two_standard_errors_is_flagged(self):
+        # 0.016 +- 0.001 -> 0.035 +- 0.004 (the rod's CSF 50 -> 100 across): 0.019 > 2 hypot(0.001, 0.004) = 0.0082
+        self.assertIn("speed grows with resolution", resolution_growth(50, Estimate(0.016, 0.001), 100, Estimate(0.035, 0.004)))
+        # 0.38 +- 0.038 -> 0.57 +- 0.12: 0.19 < 2 hypot = 0.25: within the noise; a fall or an unknown error: none
+        self.assertIsNone(resolution_growth(25, Estimate(0.38, 0.038), 50, Estimate(0.57, 0.12)))
+        self.assertIsNone(resolution_growth(25, Estimate(0.05, 0.001), 50, Estimate(0.01, 0.001)))
+        self.assertIsNone(resolution_growth(25, Estimate(0.01), 50, Estimate(0.05, 0.001)))
 
     def test_a_deformation_that_goes_somewhere_and_stays_is_no_oscillation(self):
         frozen = 0.0015 * (1 - np.exp(-self.t / 0.01))  # locked particles: D rises once and freezes
