@@ -12,16 +12,18 @@ configuration runs in three formulations, told apart in the tables: number-densi
 rods), and Morris' mass formulation at 1:1000 (the control). Returns the markdown (the
 section "Density ratio 1000"), density_ratio_static.png and density_ratio_oscillation.png.
 """
+import math
 from collections import defaultdict
 
 import numpy as np
 
 from figures import display_name, finish, plt
 from morris_numbers import (expected_jump, fit_period_error, flags_text, fmt, inviscid_period, jump_error, jump_error_estimate,
-                            percent, percent_estimate)
+                            late_speed, percent, percent_estimate)
 from morris_runs import DENSITY_RATIO_CASES, MODELS, read_runs, runs_of
+from convergence import RESOLVED_SIGMAS
 from morris_tables import order_sentences
-from run_flags import FLAGS_LEGEND
+from run_flags import FLAGS_LEGEND, resolution_growth
 from report_layout import table
 
 STATIC, OSCILLATING = DENSITY_RATIO_CASES
@@ -70,6 +72,32 @@ def ratio_comparison(runs, error, what):
         if 1000.0 in by_ratio and 1.0 in by_ratio:
             lines.append(f"{what}, {model}, {n} across: {percent(error(by_ratio[1000.0]))} % at 1:1000 against "
                          f"{percent(error(by_ratio[1.0]))} % at ratio 1.")
+    return lines
+
+
+def speed_sentences(runs):
+    """Per model, the late speed (the mean of the largest speed over the second half, with its standard error) of the
+    number-density runs at 1:1000 and at ratio 1 at each resolution, and whether it rises with resolution beyond the
+    noise (run_flags.resolution_growth, the flag the static table shows): the light phase's speeds are the suspects."""
+    lines, groups = [], groups_of(runs)
+    for name, chain in groups.items():
+        if "number density" not in name or len(chain) < 2 or not all(r.series for r in chain):
+            continue
+        speeds = [late_speed(r) for r in chain]
+        grows = [resolution_growth(a.n, sa, b.n, sb) for (a, sa), (b, sb) in zip(zip(chain, speeds), zip(chain[1:], speeds[1:]))]
+        first, last = speeds[0], speeds[-1]
+        if any(grows):
+            verdict = f"rises with resolution beyond {RESOLVED_SIGMAS:g} standard errors (flagged)"
+        elif first.value - last.value > RESOLVED_SIGMAS * math.hypot(first.error, last.error):
+            verdict = "falls with resolution"
+        else:
+            verdict = (f"×{last.value / first.value:.2g} from the coarsest to the finest, within {RESOLVED_SIGMAS:g} "
+                       "standard errors: no trend resolved with these resolutions")
+        companion = {r.n: r for r in groups.get(name.replace("[1:1000,", "[1:1,"), []) if r.series} if "1:1000" in name else {}
+        against = [f"×{s.value / late_speed(companion[r.n]).value:.2g} at {r.n}" for r, s in zip(chain, speeds) if r.n in companion]
+        lines.append(f"Static drop late speed (mean of the largest speed over t ≥ t_end/2), {name}: "
+                     + ", ".join(f"{s.text('.2g')} at {r.n}" for r, s in zip(chain, speeds)) + f" across: {verdict}"
+                     + (f"; against ratio 1 at the same resolution: {', '.join(against)}" if against else "") + ".")
     return lines
 
 
@@ -170,7 +198,8 @@ def section(out, folders):
     if static:
         md += static_section(static, out)
         findings += ratio_comparison(static, jump_error, "Static drop Δp") + \
-            order_sentences(groups_of(static), jump_error_estimate, "Static drop Δp") + mass_sentences(static, "Static drop")
+            order_sentences(groups_of(static), jump_error_estimate, "Static drop Δp") + speed_sentences(static) + \
+            mass_sentences(static, "Static drop")
     if oscillating:
         md += oscillating_section(oscillating, out)
         findings += ratio_comparison(oscillating, period_error, "Oscillating drop period") + \
