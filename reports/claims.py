@@ -7,9 +7,11 @@ import math
 
 import cases
 from convergence import RESOLVED_SIGMAS
-from morris_numbers import jump_error_estimate
+from estimators import Estimate
+from morris_numbers import jump_error_estimate, late_speed
 from morris_runs import read_runs, runs_of
 from report_layout import table_head
+from run_flags import resolution_growth
 
 static = cases.load_section("static_interface")  # its table readers
 
@@ -31,17 +33,29 @@ MORRIS_SCHEME = {"kernel": "quintic", "hdx": 1.5}  # the scheme of Morris's case
 
 
 def rod_series(runs, model):
-    """(particles across, relative jump error with its standard error, late max speed, capillary number, R/dx, status)
-    of the equilibrium rod of Morris's scheme, by resolution (one run per resolution: the last read)."""
+    """(particles across, relative jump error with its standard error, late speed and capillary number as Estimates,
+    R/dx, status) of the equilibrium rod of Morris's scheme, by resolution (one run per resolution: the last read). The
+    late speed is the mean of the largest speed over the second half with its standard error (morris_numbers.late_speed;
+    without series the summary's largest speed over the second half, no uncertainty), Ca = mu v / sigma."""
     chosen = {r.n: r for r in runs_of(runs, "equilibrium_rod") if r.row["model"] == model
               and r.row["kernel"] == MORRIS_SCHEME["kernel"] and float(r.row["hdx"]) == MORRIS_SCHEME["hdx"]}
-    return [(n, jump_error_estimate(r), r.num("max_speed_late"), r.num("capillary_number"), r.num("radius") / r.num("dx"),
-             r.row["status"]) for n, r in sorted(chosen.items())]
+    series = []
+    for n, r in sorted(chosen.items()):
+        speed = late_speed(r) if r.series else Estimate(r.num("max_speed_late"), note="largest over the second half")
+        series.append((n, jump_error_estimate(r), speed, speed.scaled(r.mu / r.num("sigma")), r.num("radius") / r.num("dx"),
+                       r.row["status"]))
+    return series
 
 
 def describe_rod(series):
-    return "; ".join(f"{n} across: Δp error {e.text('+.1f', 100)} %, late max speed {v:.3g} (Ca {ca:.2g})"
+    return "; ".join(f"{n} across: Δp error {e.text('+.1f', 100)} %, late speed {v.text('.3g')} (Ca {ca.text('.2g')})"
                      + (f", {status}" if status != "ok" else "") for n, e, v, ca, _, status in series)
+
+
+def speed_grows(series):
+    """The late speed rises beyond RESOLVED_SIGMAS standard errors from the coarsest to the finest run."""
+    (n0, _, v0, *_), (n1, _, v1, *_) = series[0], series[-1]
+    return resolution_growth(n0, v0, n1, v1) is not None
 
 
 def falls(coarse, fine):
@@ -54,7 +68,7 @@ def resolution_claims(rows):
     lines = []
     stress = rod_series(rows, "stress")
     if len(stress) >= 2:
-        grows = falls(stress[-1][1], stress[0][1]) and stress[-1][2] > stress[0][2]  # its magnitude rises, resolved
+        grows = falls(stress[-1][1], stress[0][1]) and speed_grows(stress)  # both rise, resolved
         blown = sum(s[5] == "blown_up" for s in stress)
         verdict = ("not confirmed" if not grows else
                    f"confirmed: error and parasitic speed grow with resolution, {blown} blow-up(s)" if blown else
@@ -64,7 +78,7 @@ def resolution_claims(rows):
                       f"equilibrium rod, stress: {describe_rod(stress)}", verdict))
     free = rod_series(rows, "singularity_free")
     if len(free) >= 2:
-        better = falls(free[0][1], free[-1][1]) and free[-1][3] <= 2 * free[0][3] and all(s[5] == "ok" for s in free)
+        better = falls(free[0][1], free[-1][1]) and free[-1][3].value <= 2 * free[0][3].value and all(s[5] == "ok" for s in free)
         lines.append(("Seed report: the singularity-free form is expected to be more stable as the resolution increases",
                       f"equilibrium rod, singularity-free: {describe_rod(free)}",
                       "confirmed: the error falls (by more than two of its standard errors), no blow-up, the capillary "
@@ -72,11 +86,12 @@ def resolution_claims(rows):
                       if better else "not confirmed"))
     csf = rod_series(rows, "csf")
     if csf:
-        capillary = [s[3] for s in csf]
+        capillary = sorted((s[3] for s in csf), key=lambda e: e.value)
         lines.append(("Seed report, after Rudman (1998) and Lafaurie et al. (1994): CSF has parasitic currents at the interface",
                       f"equilibrium rod, CSF: {describe_rod(csf)}",
-                      f"confirmed: parasitic capillary numbers {min(capillary):.2g} to {max(capillary):.2g} "
-                      "(see the parasitic-current figure)" if min(capillary) > 0 else "not confirmed"))
+                      f"confirmed: parasitic capillary numbers {capillary[0].text('.2g')} to {capillary[-1].text('.2g')}"
+                      + (", rising with resolution beyond 2 standard errors" if speed_grows(csf) else "")
+                      + " (see the parasitic-current figure)" if capillary[0].value > 0 else "not confirmed"))
         resolved = [(e, rdx) for _, e, _, _, rdx, status in csf if rdx >= BRACKBILL_R_OVER_DX[0] and status == "ok"]
         if resolved:
             ratios = ", ".join(f"{e.scaled(1.0, 1.0).text('.3f')} at R/dx = {rdx:g}" for e, rdx in resolved)
