@@ -14,6 +14,7 @@ from collections import Counter, defaultdict
 
 from figures import finish, plt  # noqa: E402
 
+from estimators import batch_mean  # noqa: E402
 from study_io import read_record, read_rows, table_path  # noqa: E402
 from report_layout import table_head  # noqa: E402
 
@@ -43,10 +44,27 @@ def fmt(value):
 
 
 def jump_error_text(row):
-    """The pressure-jump error of a row; "n/a" where the run had no particle more than a kernel support inside the
-    drop (R < support: hdx >= 2.1 at 25 across), so no inner pressure to measure."""
+    """The pressure-jump error of a row, ± the standard error of its time mean when the series gave one
+    (row["pressure_jump_error_se"], with_jump_errors); "n/a" where the run had no particle more than a kernel support
+    inside the drop (R < support: hdx >= 2.1 at 25 across), so no inner pressure to measure."""
     error = float(row["pressure_jump_error"])
-    return f"Δp {100 * error:+.1f} %" if math.isfinite(error) else "Δp n/a (R < support)"
+    if not math.isfinite(error):
+        return "Δp n/a (R < support)"
+    se = row.get("pressure_jump_error_se")
+    return f"Δp {100 * error:+.1f}" + (f" ± {100 * se:.2g}" if se is not None else "") + " %"
+
+
+def with_jump_errors(rows, series):
+    """The rows, each stable one given pressure_jump_error_se: the batch-means standard error of the jump's time mean
+    over t >= t_final / 2 (reports/estimators.py) relative to sigma / R, from its series."""
+    for row in rows:
+        samples = series.get(row["label"])
+        if samples and row["status"] == "stable" and math.isfinite(float(row["pressure_jump_error"])):
+            t_half = 0.5 * float(row["t_final"])
+            _, se = batch_mean(p for t, p in zip(samples[0], samples[2]) if t >= t_half)
+            if se is not None:
+                row["pressure_jump_error_se"] = se / float(row["pressure_jump_expected"])
+    return rows
 
 
 def models_of(rows):
@@ -259,14 +277,14 @@ def map_section(rows, record):
 
 
 def read_series(directory):
-    """{label: (t, kinetic energy)} from stability_series.csv, {} without it."""
+    """{label: (t, kinetic energy, pressure jump)} from stability_series.csv, {} without it."""
     path = pathlib.Path(directory) / "stability_series.csv"
     if table_path(path) is None:
         return {}
-    series = defaultdict(lambda: ([], []))
+    series = defaultdict(lambda: ([], [], []))
     for r in read_rows(path):
-        series[r["label"]][0].append(float(r["t"]))
-        series[r["label"]][1].append(float(r["kinetic_energy"]))
+        for column, name in enumerate(("t", "kinetic_energy", "pressure_jump")):
+            series[r["label"]][column].append(float(r[name]))
     return series
 
 
@@ -316,7 +334,7 @@ def figure(rows, series, path):
                     row = cells.get(m)
                     if row is None or row["label"] not in series:
                         continue
-                    t, ke = series[row["label"]]
+                    t, ke, _ = series[row["label"]]
                     positive = [(a, b) for a, b in zip(t, ke) if b > 0 and math.isfinite(b)]
                     if positive:
                         ax.semilogy(*zip(*positive), style, lw=1, label=f"{axis.removeprefix('dt_')} k={fmt(value)}")
@@ -338,5 +356,7 @@ def section(out, folders):
     rows = read_rows(complete[0] / "stability_map.csv")
     if not rows:
         return f"## Stability at the extremes\n\n{complete[0]}/stability_map.csv has no rows.\n"
-    figure(rows, read_series(complete[0]), out / "stability_map.png")
+    series = read_series(complete[0])
+    rows = with_jump_errors(rows, series)
+    figure(rows, series, out / "stability_map.png")
     return "\n".join(map_section(rows, read_record(complete[0]))) + "\n"
