@@ -94,22 +94,35 @@ def box_error_floor(row, t_end):
     return float(np.sqrt(np.mean((prosperetti_amplitude(t, 1.0, **shifted) - prosperetti_amplitude(t, 1.0, **p)) ** 2)))
 
 
-def late_growth_sentences(runs, factor=3.0):
-    """Runs whose largest speed over the last 40 % of the run exceeds `factor` times the largest over the
-    first 30 %: a wave released from rest only decays, so such growth is an instability, whatever the
-    rms error says."""
+GROWTH_FACTOR = 3.0  # a wave released from rest only decays: growth by more than this is an instability
+
+
+def growth_since_release(series, t_end):
+    """(early, late) largest speeds when the largest over the last 40 % of the run exceeds GROWTH_FACTOR times the
+    largest over the first 30 % (the wave's own speed), else None: the flag a decaying wave must never carry, whatever
+    its rms error says (the drop cases' late-growth flag compares the middle with the end, and misses a run that grew
+    before its middle)."""
+    t = [float(s["t"]) for s in series]
+    speed = [float(s["max_speed"]) for s in series]
+    early = max((v for tt, v in zip(t, speed) if tt <= 0.3 * t_end), default=0.0)
+    late = max((v for tt, v in zip(t, speed) if tt >= 0.6 * t_end), default=0.0)
+    return (early, late) if early > 0 and late > GROWTH_FACTOR * early else None
+
+
+def growth_flag(series, t_end):
+    grown = growth_since_release(series, t_end) if series else None
+    return f"grows after release (max speed ×{grown[1] / grown[0]:.2g} from the first 30 % to the last 40 %)" if grown else None
+
+
+def late_growth_sentences(runs):
+    """The runs that grow after release (growth_since_release), in words."""
     lines = []
     for (label, t_end), (row, series) in sorted(runs.items()):
-        if not series:
-            continue
-        t = [float(s["t"]) for s in series]
-        speed = [float(s["max_speed"]) for s in series]
-        early = max((v for tt, v in zip(t, speed) if tt <= 0.3 * t_end), default=0.0)
-        late = max((v for tt, v in zip(t, speed) if tt >= 0.6 * t_end), default=0.0)
-        if early > 0 and late > factor * early:
+        grown = growth_since_release(series, t_end) if series else None
+        if grown:
             lines.append(f"{row['model']} at {row['resolution']} per wavelength (to t = {t_end:g}): max abs(v) grows from "
-                         f"{early:.3g} (t ≤ {0.3 * t_end:.2g}) to {late:.3g} (t ≥ {0.6 * t_end:.2g}): an instability, not "
-                         "the decaying wave.")
+                         f"{grown[0]:.3g} (t ≤ {0.3 * t_end:.2g}) to {grown[1]:.3g} (t ≥ {0.6 * t_end:.2g}): an instability, "
+                         "not the decaying wave.")
     return lines
 
 
@@ -132,7 +145,8 @@ def summary(runs):
            "table, the amplitude measure's error at t = 0 and the box's own error below (reports/estimators.py). Order: log(e_coarse / e_fine) / "
            "log(n_fine / n_coarse) between successive resolutions ± its propagated uncertainty, none where the error does not "
            f"fall, not resolved where it falls by less than {RESOLVED_SIGMAS:g} uncertainties (reports/convergence.py). "
-           f"Flags: {FLAGS_LEGEND}", "",
+           f"Flags: {FLAGS_LEGEND} Here also *grows after release*: the largest speed over the last 40 % of the run "
+           f"above {GROWTH_FACTOR:g} × that over the first 30 % (a wave released from rest only decays).", "",
            *table_head("| model | t_end | per wavelength | rms error | order | a(0)/a0 - 1 | first trough t (ref) | trough a/a0 (ref) | flags "
                        "| steps | wall s |")]
     findings = []
@@ -145,7 +159,9 @@ def summary(runs):
             r = rows[n]
             trough = f"{float(r['trough_time']):.4f} ({float(r['trough_time_ref']):.4f})" if r["trough_time"] else "-"
             depth = f"{float(r['trough_amplitude']):.4f} ({float(r['trough_amplitude_ref']):.4f})" if r["trough_time"] else "-"
-            flagged = series_flags(r, runs[(r["label"], t_end)][1], capillary_speed(p["sigma"], 1.0, 1 / n))
+            series = runs[(r["label"], t_end)][1]
+            flagged = "; ".join(f for f in [series_flags(r, series, capillary_speed(p["sigma"], 1.0, 1 / n)),
+                                            growth_flag(series, t_end)] if f and f != "–") or "–"
             md.append(f"| {model} | {t_end:g} | {n} | {errors[n].text('.4f')} | {order_cell(orders.get(n))} | "
                       f"{float(r['amplitude_t0_error']):+.1e} | {trough} | {depth} | {flagged} | {r['steps']} | "
                       f"{float(r['wall_seconds']):.0f} |")
