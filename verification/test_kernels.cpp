@@ -7,6 +7,8 @@
 // recorded as test properties.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>  // cross
+
 #include <math.h>  // POSIX ::j0 (see fourier_transform)
 
 #include <algorithm>
@@ -297,6 +299,110 @@ TYPED_TEST(KernelTest, FTimesRIsTheDerivativeOfW) {
     if (is_gaussian<Shape> && std::abs(r - kernel.support()) <= d) continue;
     EXPECT_NEAR(kernel.F(r) * r, (kernel.W(r + d) - kernel.W(r - d)) / (2 * d), tol)
         << "r / h = " << r / h;
+  }
+}
+
+// The largest |f''''| between knots (all knots are at integer q), from third forward differences
+// of dfdq whose stencil stays inside one piece (a stencil across a knot measures the jump of f'''
+// there, which the central differences below never straddle).
+template <class Shape>
+Real sup_d4f() {
+  const Real s = 1e-3;
+  Real sup = 0;
+  for (Real q = 0; q + 3 * s < Shape::support; q += s / 2) {
+    if (std::floor(q) != std::floor(q + 3 * s)) continue;
+    sup = std::max(sup, std::abs(Shape::dfdq(q + 3 * s) - 3 * Shape::dfdq(q + 2 * s) + 3 * Shape::dfdq(q + s) -
+                                 Shape::dfdq(q)) / (s * s * s));
+  }
+  return sup;
+}
+
+// The largest |df/dq| over [0, support], sampled finely (for the round-off bounds below).
+template <class Shape>
+Real sup_d1f() {
+  Real sup = 0;
+  for (Real q = 0; q <= Shape::support; q += 1.0 / 1024) sup = std::max(sup, std::abs(Shape::dfdq(q)));
+  return sup;
+}
+
+// (c) d2fdq2 is the derivative of dfdq: central differences with step d inside a piece have
+// truncation error <= d^2/6 sup|f''''| and round-off <= 4 eps max|f'| / d. Stencils straddling a
+// knot (an integer q, where f''' of the splines jumps) are skipped.
+TYPED_TEST(KernelTest, D2fdq2IsTheDerivativeOfDfdq) {
+  using Shape = typename TestFixture::Shape;
+  const Real d = 1e-4, f4 = 1.5 * sup_d4f<Shape>();
+  const Real tol = d * d / 6 * f4 + 4 * eps * 1.01 * sup_d1f<Shape>() / d;
+  Real worst = 0;
+  for (Real q = 0; q < Shape::support + 0.5; q += 1.0 / 512) {
+    if (q > 0 && std::abs(q - std::round(q)) <= d) continue;
+    const Real fd = (Shape::dfdq(q + d) - Shape::dfdq(q - d)) / (2 * d);
+    EXPECT_NEAR(Shape::d2fdq2(q), fd, tol) << "q = " << q;
+    worst = std::max(worst, std::abs(Shape::d2fdq2(q) - fd));
+  }
+  report(case_name<TypeParam>() + ".d2fdq2_vs_central_difference.max_abs", worst);
+}
+
+// (c) The same through the kernel: d2W_dr2 is the derivative of F r = dW/dr (the 1/h^(d+2) of
+// d2W/dr2 against F's), at r/h off the knots, with the tolerance above scaled to W.
+TYPED_TEST(KernelTest, D2WDr2IsTheDerivativeOfDWDr) {
+  using Shape = typename TestFixture::Shape;
+  constexpr int Dim = TestFixture::Dim;
+  const auto& kernel = this->kernel;
+  const Real h = kernel.h(), norm = Shape::template sigma<Dim>() / std::pow(h, Dim);
+  const Real dq = 1e-4, d = dq * h, f4 = 1.5 * sup_d4f<Shape>();
+  const Real tol = norm / (h * h) * (dq * dq / 6 * f4 + 4 * eps * 1.01 * sup_d1f<Shape>() / dq);
+  const auto dW = [&](Real r) { return kernel.F(r) * r; };
+  for (Real r = kernel.support() / 701; r < kernel.support() * 1.2; r += kernel.support() / 701) {
+    if (std::abs(r / h - std::round(r / h)) <= 2 * dq) continue;
+    EXPECT_NEAR(kernel.d2W_dr2(r), (dW(r + d) - dW(r - d)) / (2 * d), tol) << "r / h = " << r / h;
+  }
+}
+
+// (b) d2f/dq2 is continuous at the interior knots (every shape here is C2) and tends to 0 at the
+// support, within 2 e sup|f'''| of it, except the truncated Gaussian's documented jump
+// (4 * 9 - 2) e^-9; at the origin it is the limit (df/dq)/q there (so the Hessian is F(0) I).
+TYPED_TEST(KernelTest, D2fdq2IsContinuousAndVanishesAtSupport) {
+  using Shape = typename TestFixture::Shape;
+  const Real e = 1e-6, f3 = 1.5 * sup_d3f<Shape>();
+  for (int k = 1; k < int(Shape::support); ++k)
+    EXPECT_LE(std::abs(Shape::d2fdq2(k + e) - Shape::d2fdq2(k - e)), 2 * e * f3 + 8 * eps * std::abs(Shape::d2fdq2(k)))
+        << "knot q = " << k;
+  const Real below = Shape::d2fdq2(Shape::support - e);
+  if constexpr (is_gaussian<Shape>)
+    EXPECT_NEAR(below, 34 * std::exp(-9.0), 2 * e * f3 + 8 * eps);
+  else
+    EXPECT_LE(std::abs(below), 2 * e * f3);
+  EXPECT_EQ(Shape::d2fdq2(Shape::support), 0);
+  EXPECT_EQ(Shape::d2fdq2(2 * Shape::support), 0);
+  EXPECT_NEAR(Shape::d2fdq2(0), Shape::df_over_q(0), 8 * eps * std::abs(Shape::df_over_q(0)));
+}
+
+// (d) The Hessian: d2W/dr2 along r_ab and F across it (eigenvectors r^ and any t perpendicular),
+// symmetric, even in r_ab bitwise, and F(0) I at the origin; each to round-off of its entries.
+TYPED_TEST(KernelTest, HessianIsD2WDr2AlongTheLineAndFAcrossIt) {
+  constexpr int Dim = TestFixture::Dim;
+  const auto& kernel = this->kernel;
+  std::mt19937_64 rng(2468);
+  std::uniform_real_distribution<Real> uniform(-1, 1);
+  EXPECT_TRUE(kernel.hessian(Vec<Dim>::Zero()) == kernel.F(0) * Mat<Dim>::Identity());
+  for (int i = 0; i < 200; ++i) {
+    const Vec<Dim> r_ab = Vec<Dim>::NullaryExpr([&] { return uniform(rng); }) * kernel.support();
+    const Real r = r_ab.norm();
+    if (r == 0) continue;
+    const Mat<Dim> H = kernel.hessian(r_ab);
+    const Real scale = 16 * eps * (std::abs(kernel.d2W_dr2(r)) + std::abs(kernel.F(r)));
+    const Vec<Dim> along = r_ab / r;
+    EXPECT_LE((H * along - kernel.d2W_dr2(r) * along).norm(), scale) << "r / h = " << r / kernel.h();
+    if constexpr (Dim > 1) {
+      Vec<Dim> across;  // perpendicular to along to round-off: the rotation by 90 degrees, a cross product
+      if constexpr (Dim == 2)
+        across << -along[1], along[0];
+      else
+        across = along.cross(Vec<Dim>(uniform(rng), uniform(rng), uniform(rng))).normalized();
+      EXPECT_LE((H * across - kernel.F(r) * across).norm(), scale) << "r / h = " << r / kernel.h();
+    }
+    EXPECT_LE((H - H.transpose()).norm(), scale);
+    EXPECT_TRUE(kernel.hessian(-r_ab) == H);
   }
 }
 

@@ -29,6 +29,9 @@ struct CubicSpline {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
+  // d2f/dq2 = 3/2 (2-q) - 6 (1-q), each term only while its base is > 0 (derived from f above).
+  static Real d2fdq2(Real q) { return Real(1.5) * positive_part(2 - q) - 6 * positive_part(1 - q); }
+
   // sigma_d: 2/3, 10/(7 pi), 1/pi; Monaghan 1992; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {

@@ -26,6 +26,9 @@ struct GaussianTruncated {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
+  // d2f/dq2 = (4 q^2 - 2) exp(-q^2) for q < 3, else 0.
+  static Real d2fdq2(Real q) { return q < support ? (4 * q * q - 2) * std::exp(-q * q) : Real(0); }
+
   // sigma_d = pi^(-d/2) (of the untruncated Gaussian); docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {

@@ -45,6 +45,19 @@ class Kernel {
   // F(r) = (dW/dr) / r = sigma_d / h^(d+2) * (df/dq)/q, finite at r = 0.
   Real F(Real r) const { return grad_norm_ * Shape::df_over_q(r * inv_h_); }
 
+  // d2W/dr2 = sigma_d / h^(d+2) * d2f/dq2.
+  Real d2W_dr2(Real r) const { return grad_norm_ * Shape::d2fdq2(r * inv_h_); }
+
+  // The Hessian with respect to r_a of W(|r_a - r_b|): d2W/dr2 r^ r^T + F (I - r^ r^T), r^ = r_ab / r
+  // (an even function of r_ab: the same for the pair seen from b); F(0) I at r = 0, its limit for the
+  // kernels smooth at the origin (d2f/dq2(0) = (df/dq)/q at 0).
+  Mat<Dim> hessian(const Vec<Dim>& r_ab) const {
+    const Real r = r_ab.norm(), f = F(r);
+    Mat<Dim> h = f * Mat<Dim>::Identity();
+    if (r > 0) h += (d2W_dr2(r) - f) / (r * r) * (r_ab * r_ab.transpose());
+    return h;
+  }
+
   // Gradient with respect to r_a of W(|r_a - r_b|), for r_ab = r_a - r_b: F(|r_ab|) r_ab.
   Vec<Dim> grad(const Vec<Dim>& r_ab) const { return grad(r_ab, r_ab.norm()); }
   // The same when r = |r_ab| is already known.

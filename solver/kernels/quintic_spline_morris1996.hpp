@@ -33,6 +33,13 @@ struct QuinticSpline {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
+  // d2f/dq2 = 20 (3-q)^3 - 120 (2-q)^3 + 300 (1-q)^3, each term only while its base is > 0
+  // (derived from f above).
+  static Real d2fdq2(Real q) {
+    const Real a = positive_part(3 - q), b = positive_part(2 - q), c = positive_part(1 - q);
+    return 20 * a * a * a - 120 * b * b * b + 300 * c * c * c;
+  }
+
   // sigma_d: 1/120, 7/(478 pi), 1/(120 pi) (not the older, 0.28 % wrong 3/(359 pi));
   // Morris 1996; docs/formulation.md §1.
   template <int Dim>

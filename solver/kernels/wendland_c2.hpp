@@ -29,6 +29,12 @@ struct WendlandC2 {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
+  // d2f/dq2 = 5 (1 - q/2)^2 (2q - 1) (derived from f above).
+  static Real d2fdq2(Real q) {
+    const Real a = positive_part(1 - Real(0.5) * q);
+    return 5 * a * a * (2 * q - 1);
+  }
+
   // sigma_d: 7/(4 pi) in 2D, 21/(16 pi) in 3D; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {

@@ -30,6 +30,13 @@ struct WendlandC4 {
 
   static Real dfdq(Real q) { return q * df_over_q(q); }
 
+  // d2f/dq2 = -14/3 (1 - q/2)^4 (1 + 2q - 35/4 q^2) (derived from f above).
+  static Real d2fdq2(Real q) {
+    const Real a = positive_part(1 - Real(0.5) * q);
+    const Real a2 = a * a;
+    return Real(-14) / 3 * a2 * a2 * (1 + (2 - Real(35) / 4 * q) * q);
+  }
+
   // sigma_d: 9/(4 pi) in 2D, 495/(256 pi) in 3D; docs/formulation.md §1.
   template <int Dim>
   static constexpr Real sigma() {
