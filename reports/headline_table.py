@@ -3,7 +3,7 @@
 hdx 1.5) at 25, 50 and 100 particles across, its error against sigma/R, and the parasitic capillary number from the
 mean of the largest speed, each with the standard error of its time mean (reports/estimators.py over the second half
 of each run), from the stored
-study reports/results/morris/equilibrium_rod (one commit, named under the table).
+study reports/results/morris/morris_equilibrium_rod (one commit, named under the table).
 
     headline_table.py [--check README.md]
 
@@ -18,7 +18,7 @@ from study_io import read_record, read_rows
 from report_layout import table_head
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-STUDY = ROOT / "reports" / "results" / "morris" / "equilibrium_rod"
+STUDY = ROOT / "reports" / "results" / "morris" / "morris_equilibrium_rod"
 BEGIN, END = "<!-- headline table: reports/headline_table.py -->", "<!-- end of headline table -->"
 NAMES = {"csf": "CSF", "stress": "stress tensor", "singularity_free": "singularity-free"}
 
@@ -44,7 +44,7 @@ def table():
     fingerprint = record["provenance"].get("physics_fingerprint")
     state = (f"physics fingerprint {fingerprint}" if fingerprint else
              "a result stored before physics fingerprints, so stale until it is regenerated")
-    return "\n".join([BEGIN] + lines + ["", f"*`reports/results/morris/equilibrium_rod`, made at commit {commit}, t = 0 to "
+    return "\n".join([BEGIN] + lines + ["", f"*`reports/results/morris/morris_equilibrium_rod`, made at commit {commit}, t = 0 to "
                                         f"{t_end:g}; Δp and the largest speed v are means over t ≥ {0.5 * t_end:g}, each "
                                         f"with the standard error of its batch means; {state} "
                                         "(`reports/results/PROVENANCE.md`).*", END])
