@@ -9,7 +9,7 @@ from dataclasses import dataclass
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "reference"))
 import analytic  # noqa: E402
 from convergence import order_text  # noqa: E402
-from estimators import Estimate, period_estimate, time_mean  # noqa: E402
+from estimators import Estimate, period_estimate, period_from_crossings, time_mean  # noqa: E402
 from run_flags import capillary_speed, flags, resolution_growth  # noqa: E402
 
 try:
@@ -74,6 +74,17 @@ def inviscid_period(run):
 def period_error(run, period):
     """(T - T0) / T0 against the inviscid mode-2 period, only where viscosity is small enough."""
     return (period - inviscid_period(run)) / inviscid_period(run) if run.mu <= INVISCID_MU_LIMIT else math.nan
+
+
+def crossing_period_error_estimate(run):
+    """period_error of the period from crossings of D's mean (the summary's, as the C++ computes it), with the
+    standard error of the crossings' period from its whole periods (estimators.period_from_crossings on the series;
+    none without series)."""
+    value = period_error(run, run.num("period_deformation"))
+    if not run.series or not math.isfinite(value):
+        return Estimate(value)
+    crossing = period_from_crossings(run.series["t"], run.series["deformation"])
+    return Estimate(value, None if crossing.error is None else crossing.error / inviscid_period(run))
 
 
 def observed_order(coarse, fine):

@@ -8,10 +8,11 @@ import numpy as np
 
 from morris_numbers import (difference_order, difference_text, expected_jump, fmt, inviscid_period, irrotational_damping,
                             laplace_label,
-                            flags_text, jump_error, jump_error_estimate, jump_text, observed_order, percent, percent_estimate, period_error,
+                            crossing_period_error_estimate, flags_text, jump_error, jump_error_estimate, late_speed, jump_text, observed_order, percent, percent_estimate, period_error,
                             viscous_reference)
 from morris_runs import CLOSING_COLUMNS, FIT_FROM, INVISCID_MU_LIMIT, NOT_AVAILABLE, RHO, by_model
-from convergence import order_text
+from convergence import RESOLVED_SIGMAS, order_text
+from estimators import Estimate
 from report_layout import table
 from run_flags import FLAGS_LEGEND
 
@@ -211,31 +212,49 @@ def order_sentences(groups, error, what):
     return lines
 
 
-def trend(values):
-    magnitudes = [abs(v) for v in values]
-    if all(b < a for a, b in zip(magnitudes, magnitudes[1:])):
+def trend(estimates):
+    """How the magnitude of an error (Estimates in ascending resolution) changes: falling or growing at every
+    refinement only where each change exceeds RESOLVED_SIGMAS combined uncertainties (an unknown one taken as 0)."""
+    changes = [(abs(b.value) - abs(a.value), math.hypot(a.uncertainty or 0.0, b.uncertainty or 0.0))
+               for a, b in zip(estimates, estimates[1:])]
+    if all(d < -RESOLVED_SIGMAS * u for d, u in changes):
         return "falls at every refinement"
-    if all(b > a for a, b in zip(magnitudes, magnitudes[1:])):
+    if all(d > RESOLVED_SIGMAS * u for d, u in changes):
         return "grows at every refinement"
+    unresolved = f"though not by more than {RESOLVED_SIGMAS:g} uncertainties at every refinement"
+    if all(d < 0 for d, _ in changes):
+        return f"falls, {unresolved}"
+    if all(d > 0 for d, _ in changes):
+        return f"grows, {unresolved}"
     return "does not change monotonically"
 
 
 def error_trend_sentences(runs, error, what):
+    """Per model, the trend of error(run), an Estimate, with resolution (trend) and its values ± uncertainty."""
     lines = []
     for model, model_runs in by_model(runs).items():
-        usable = [r for r in model_runs if math.isfinite(error(r))]
+        usable = [(r, error(r)) for r in model_runs]
+        usable = [(r, e) for r, e in usable if math.isfinite(e.value)]
         if len(usable) >= 2:
-            series = " → ".join(f"{percent(error(r))} % ({r.n})" for r in usable)
-            lines.append(f"{model}: the abs. {what} {trend([error(r) for r in usable])}: {series}.")
+            series = " → ".join(f"{percent_estimate(e)} % ({r.n})" for r, e in usable)
+            lines.append(f"{model}: the abs. {what} {trend([e for _, e in usable])}: {series}.")
     return lines
+
+
+def capillary_estimate(run):
+    """μ v / σ, v the mean of the largest speed over the second half with its standard error (the summary's largest
+    speed over the second half, no uncertainty, without series)."""
+    speed = late_speed(run) if run.series else Estimate(run.num("max_speed_late"))
+    return speed.scaled(run.mu / run.num("sigma"))
 
 
 def capillary_sentence(runs, what):
     parts = []
     for model, model_runs in by_model(runs).items():
-        ca = [r.num("capillary_number") for r in model_runs]
-        parts.append(f"{model} {fmt(min(ca), '.2g')} to {fmt(max(ca), '.2g')}")
-    return f"{what}: late capillary number " + "; ".join(parts) + "."
+        ca = sorted((capillary_estimate(r) for r in model_runs), key=lambda e: e.value)
+        parts.append(f"{model} {ca[0].text('.2g')} to {ca[-1].text('.2g')}")
+    return (f"{what}: late capillary number μ v / σ (v the mean of the largest speed over the second half) "
+            + "; ".join(parts) + ".")
 
 
 def difference_sentences(runs):
@@ -250,7 +269,7 @@ def difference_sentences(runs):
             L = laplace_label(three[-1])
             line = (f"{model}, {three[0].n}/{three[1].n}/{three[2].n} across: successive differences shrink with "
                     f"order {result[0]:.3g} towards Δp ≈ {result[1]:.4g} ({percent(limit_error)} % from {L})")
-            if trend([jump_error(r) for r in three]) != "falls at every refinement":
+            if trend([jump_error_estimate(r) for r in three]) != "falls at every refinement":
                 line += f", while the error against {L} does not fall: converging, if at all, to a different value"
             lines.append(line + ".")
     return lines
@@ -271,7 +290,7 @@ def speed_outlier_sentences(runs, what, factor=5.0):
 
 
 def rod_findings(runs, what="Equilibrium rod"):
-    return best_jump_sentences(runs, what) + error_trend_sentences(runs, jump_error, "Δp error") + \
+    return best_jump_sentences(runs, what) + error_trend_sentences(runs, jump_error_estimate, "Δp error") + \
         difference_sentences(runs) + [capillary_sentence(runs, what)] + speed_outlier_sentences(runs, what)
 
 
@@ -289,8 +308,8 @@ def period_sentences(runs, what="Oscillating rod"):
     inviscid = [r for r in runs if r.mu <= INVISCID_MU_LIMIT]
     error = lambda r: period_error(r, r.num("period_deformation"))
     t0 = inviscid_period(runs[0])
-    lines = [f"{what}, μ ≤ {INVISCID_MU_LIMIT:g}, period from D against T0 = {t0:.4g}: " + s
-             for s in error_trend_sentences(inviscid, error, "period error")]
+    lines = [f"{what}, μ ≤ {INVISCID_MU_LIMIT:g}, period from D against T0 = {t0:.4g} (± the crossings' standard error): " + s
+             for s in error_trend_sentences(inviscid, crossing_period_error_estimate, "period error")]
     for mu in sorted({r.mu for r in inviscid}):
         reference = viscous_reference(next(r for r in inviscid if r.mu == mu))
         if reference:
