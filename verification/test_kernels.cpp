@@ -180,14 +180,34 @@ std::pair<Real, Real> sup_dW_d2W(const K& kernel) {
 // sup |f'''| on [0, support) from third differences of f with step s (each is an average of f'''
 // with positive weights, so it never exceeds the sup; the grid is fine enough that the largest
 // one is within a few % of it; callers take 1.5 times this).
-template <class Shape>
-Real sup_d3f() {
+// The largest third forward difference / s^3 of g over [0, support) (s = 1e-3); with
+// within_pieces only over stencils inside one piece between the integer knots.
+template <class Shape, class G>
+Real sup_third_difference(G g, bool within_pieces) {
   const Real s = 1e-3;
   Real sup = 0;
-  for (Real q = 0; q + 3 * s < Shape::support; q += s / 2)
-    sup = std::max(sup, std::abs(Shape::f(q + 3 * s) - 3 * Shape::f(q + 2 * s) +
-                                 3 * Shape::f(q + s) - Shape::f(q)) / (s * s * s));
+  for (Real q = 0; q + 3 * s < Shape::support; q += s / 2) {
+    if (within_pieces && std::floor(q) != std::floor(q + 3 * s)) continue;
+    sup = std::max(sup, std::abs(g(q + 3 * s) - 3 * g(q + 2 * s) + 3 * g(q + s) - g(q)) / (s * s * s));
+  }
   return sup;
+}
+
+template <class Shape>
+Real sup_d3f() { return sup_third_difference<Shape>(Shape::f, false); }
+
+// derivative(q) against the central difference of g with step d, for q from 0 to support + 0.5 in
+// steps of 1/512 except where skip(q) (a stencil across a jump); returns the largest difference.
+template <class Shape, class G, class D, class Skip>
+Real expect_central_difference(G g, D derivative, Real d, Real tol, Skip skip) {
+  Real worst = 0;
+  for (Real q = 0; q < Shape::support + 0.5; q += 1.0 / 512) {
+    if (skip(q)) continue;
+    const Real fd = (g(q + d) - g(q - d)) / (2 * d);
+    EXPECT_NEAR(derivative(q), fd, tol) << "q = " << q;
+    worst = std::max(worst, std::abs(derivative(q) - fd));
+  }
+  return worst;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -276,13 +296,9 @@ TYPED_TEST(KernelTest, DfdqIsTheDerivativeOfF) {
   using Shape = typename TestFixture::Shape;
   const Real d = 1e-4, f_max = Shape::f(0), f3 = 1.5 * sup_d3f<Shape>();
   const Real tol = d * d / 6 * f3 + 4 * eps * f_max / d;
-  Real worst = 0;
-  for (Real q = 0; q < Shape::support + 0.5; q += 1.0 / 512) {
-    if (is_gaussian<Shape> && std::abs(q - Shape::support) <= d) continue;
-    const Real fd = (Shape::f(q + d) - Shape::f(q - d)) / (2 * d);
-    EXPECT_NEAR(Shape::dfdq(q), fd, tol) << "q = " << q;
-    worst = std::max(worst, std::abs(Shape::dfdq(q) - fd));
-  }
+  const Real worst = expect_central_difference<Shape>(Shape::f, Shape::dfdq, d, tol, [&](Real q) {
+    return is_gaussian<Shape> && std::abs(q - Shape::support) <= d;
+  });
   report(case_name<TypeParam>() + ".dfdq_vs_central_difference.max_abs", worst);
 }
 
@@ -306,16 +322,7 @@ TYPED_TEST(KernelTest, FTimesRIsTheDerivativeOfW) {
 // of dfdq whose stencil stays inside one piece (a stencil across a knot measures the jump of f'''
 // there, which the central differences below never straddle).
 template <class Shape>
-Real sup_d4f() {
-  const Real s = 1e-3;
-  Real sup = 0;
-  for (Real q = 0; q + 3 * s < Shape::support; q += s / 2) {
-    if (std::floor(q) != std::floor(q + 3 * s)) continue;
-    sup = std::max(sup, std::abs(Shape::dfdq(q + 3 * s) - 3 * Shape::dfdq(q + 2 * s) + 3 * Shape::dfdq(q + s) -
-                                 Shape::dfdq(q)) / (s * s * s));
-  }
-  return sup;
-}
+Real sup_d4f() { return sup_third_difference<Shape>(Shape::dfdq, true); }
 
 // The largest |df/dq| over [0, support], sampled finely (for the round-off bounds below).
 template <class Shape>
@@ -332,13 +339,9 @@ TYPED_TEST(KernelTest, D2fdq2IsTheDerivativeOfDfdq) {
   using Shape = typename TestFixture::Shape;
   const Real d = 1e-4, f4 = 1.5 * sup_d4f<Shape>();
   const Real tol = d * d / 6 * f4 + 4 * eps * 1.01 * sup_d1f<Shape>() / d;
-  Real worst = 0;
-  for (Real q = 0; q < Shape::support + 0.5; q += 1.0 / 512) {
-    if (q > 0 && std::abs(q - std::round(q)) <= d) continue;
-    const Real fd = (Shape::dfdq(q + d) - Shape::dfdq(q - d)) / (2 * d);
-    EXPECT_NEAR(Shape::d2fdq2(q), fd, tol) << "q = " << q;
-    worst = std::max(worst, std::abs(Shape::d2fdq2(q) - fd));
-  }
+  const Real worst = expect_central_difference<Shape>(Shape::dfdq, Shape::d2fdq2, d, tol, [&](Real q) {
+    return q > 0 && std::abs(q - std::round(q)) <= d;
+  });
   report(case_name<TypeParam>() + ".d2fdq2_vs_central_difference.max_abs", worst);
 }
 
