@@ -227,10 +227,9 @@ def stale_note(used, fingerprint):
                    "(marked in the provenance table at the end; `reports/results_provenance.py --stale` lists them).")
 
 
-def made_by(directories, fingerprint):
-    """Which code made a section's results: one line naming each commit with its result count, marking a result built
-    from an uncommitted tree ("-dirty": no commit reproduces it) and one whose physics fingerprint is not the
-    build's (stale), so a reader can tell which code made which verdict."""
+def commit_parts(directories, fingerprint):
+    """Each commit that made the results in the folders, with its result count and whether they are current or
+    stale ("-dirty" marking a result built from an uncommitted tree): ["`1234567890` (2 results, current)", ...]."""
     commits = {}
     for directory in directories:
         record = read_record(directory) or {}
@@ -243,7 +242,15 @@ def made_by(directories, fingerprint):
         what = "current" if current == count else "stale" if current == 0 else f"{current} current, {count - current} stale"
         parts.append(f"`{commit.removesuffix('-dirty')[:10]}`{'-dirty' if commit.endswith('-dirty') else ''} "
                      f"({count} result{'s' * (count > 1)}, {what})")
-    dirty = any(c.endswith("-dirty") for c in commits)
+    return parts
+
+
+def made_by(directories, fingerprint):
+    """Which code made a section's results: one line naming each commit with its result count, marking a result built
+    from an uncommitted tree ("-dirty": no commit reproduces it) and one whose physics fingerprint is not the
+    build's (stale), so a reader can tell which code made which verdict."""
+    parts = commit_parts(directories, fingerprint)
+    dirty = any("`-dirty" in part for part in parts)
     return (f"*Made by: {'; '.join(parts)}" + ("; -dirty: built from an uncommitted tree, which no commit reproduces" if dirty else "")
             + ". Folders and commands: the provenance table at the end.*") if parts else ""
 
@@ -458,7 +465,8 @@ def main():
           CLAIMS_HEADING, ""]
     claim_dirs = section_dirs.get("static_interface", []) + section_dirs.get("morris", [])
     md += ([made_by(claim_dirs, fingerprint), ""] if claim_dirs else [])
-    md += claims.claims_section(section_dirs.get("static_interface", []), section_dirs.get("morris", []))
+    md += claims.claims_section(section_dirs.get("static_interface", []), section_dirs.get("morris", []),
+                                lambda folders: "; ".join(commit_parts(folders, fingerprint)))
     md += [""]
     for name, text in texts.items():  # in the order of verification/cases/cases.txt
         md += [with_made_by(text, made_by(section_dirs[name], fingerprint)), ""]
