@@ -54,6 +54,23 @@ TEST(EquationOfState, CompressionalEnergyIsTheIntegralOfPOverRhoSquared) {
   }
 }
 
+// A background pressure p_b shifts p by p_b and u by p_b (1/rho0 - 1/rho), so du/drho = p/rho^2
+// still holds for the shifted p (the same differences and tolerance as above, p_b = 3 c^2 rho0 adding
+// at most p_b/rho^2 ~ 3 c^2/rho0 to the scale), and density() inverts pressure() (to a few u).
+TEST(EquationOfState, BackgroundPressureKeepsEnergyAndInverse) {
+  const Real rho0 = 2, c = 15;
+  for (EosType type : {EosType::isothermal, EosType::tait}) {
+    EquationOfState eos{type, {rho0}, {c}, {7.0}, 3 * c * c * rho0};
+    EXPECT_EQ(eos.pressure(0, rho0), eos.background);
+    EXPECT_EQ(eos.compressional_energy(0, rho0), 0.0);
+    for (Real rho : {1.9, 2.05, 2.3}) {
+      const Real du = derivative([&](Real r) { return eos.compressional_energy(0, r); }, rho, 2e-4);
+      EXPECT_NEAR(du, eos.pressure(0, rho) / (rho * rho), 4e-7 * c * c / rho0) << static_cast<int>(type) << " " << rho;
+      EXPECT_NEAR(eos.density(0, eos.pressure(0, rho)), rho, 1e-13 * rho);
+    }
+  }
+}
+
 // The numbers quoted in docs/formulation.md §5 for dx = 0.01, hdx 1.5, c = 20: sound limit 1.9e-4.
 TEST(TimeStepLimits, FormulasOfSection5) {
   const Real h = 1.5 * 0.01;

@@ -406,7 +406,12 @@ TYPED_TEST(KernelTest, HessianIsD2WDr2AlongTheLineAndFAcrossIt) {
     }
     EXPECT_LE((H - H.transpose()).norm(), scale);
     EXPECT_TRUE(kernel.hessian(-r_ab) == H);
+    // hessian_times (the variational force's product, without the matrix) is H v to round-off.
+    const Vec<Dim> v = Vec<Dim>::NullaryExpr([&] { return uniform(rng); });
+    EXPECT_LE((kernel.hessian_times(r_ab, r, v) - H * v).norm(), scale * v.norm()) << "r / h = " << r / kernel.h();
   }
+  const Vec<Dim> v = Vec<Dim>::Ones();
+  EXPECT_TRUE(kernel.hessian_times(Vec<Dim>::Zero(), 0, v) == kernel.F(0) * v);
 }
 
 // (d) Zero gradient at the origin; df_over_q(0) is finite and is the limit f''(0) of

@@ -538,19 +538,22 @@ TEST_F(SceneTest, PhysicsKeysAndTheirDefaults) {
   EXPECT_EQ(config.physics.viscosity, ViscosityModel::none);
   EXPECT_EQ(config.physics.xsph, 0.0);
   EXPECT_EQ(config.physics.shifting, 0.0);
+  EXPECT_EQ(config.physics.background_pressure, 0.0);
   EXPECT_FALSE(config.physics.thermal_energy);
   EXPECT_EQ(config.time.integrator, IntegratorType::verlet);
   EXPECT_FALSE(config.time.allow_unstable_dt);
   const std::string with_gamma =
       replaced(replaced(flat_interface, "mu = 0.0", "mu = 0.0\ngamma = 7"), "c = 20\n", "c = 20\ngamma = 1.4\n");
   config = read(with_gamma + "\n[physics]\ndensity = \"continuity\"\neos = \"tait\"\npressure = \"rho2\"\n"
-                "viscosity = \"artificial\"\nartificial_alpha = 0.05\nxsph = 0.5\nshifting = 2\nthermal_energy = true\n");
+                "viscosity = \"artificial\"\nartificial_alpha = 0.05\nxsph = 0.5\nshifting = 2\nthermal_energy = true\n"
+                "background_pressure = 30\n");
   EXPECT_EQ(config.physics.density, DensityForm::continuity);
   EXPECT_EQ(config.physics.pressure, PressureForm::rho2);
   EXPECT_EQ(config.physics.viscosity, ViscosityModel::artificial);
   EXPECT_EQ(config.physics.artificial_alpha, 0.05);
   EXPECT_EQ(config.physics.xsph, 0.5);
   EXPECT_EQ(config.physics.shifting, 2.0);
+  EXPECT_EQ(config.physics.background_pressure, 30.0);
   EXPECT_TRUE(config.physics.thermal_energy);
   EXPECT_EQ(config.phases[0].gamma, 7.0);
   EXPECT_EQ(config.phases[1].gamma, 1.4);
@@ -572,6 +575,8 @@ TEST_F(SceneTest, PhysicsKeyErrors) {
                "expected one of \"mass_over_density\", \"inverse_number_density\", got \"number\"");
   expect_error(flat_interface + "\n[physics]\nxsph = 1.5\n", "physics.xsph", "must be <= 1 (got 1.5)");
   expect_error(flat_interface + "\n[physics]\nshifting = -1\n", "physics.shifting", "must be >= 0 and finite (got -1)");
+  expect_error(flat_interface + "\n[physics]\nbackground_pressure = -5\n", "physics.background_pressure",
+               "must be >= 0 and finite (got -5)");
   expect_error(flat_interface + "\n[physics]\nshifting = 20\n", "physics.shifting", "must be <= 10 (Skillen et al. use 1 to 6) (got 20)");
   expect_error(flat_interface + "\n[physics]\neos = \"tait\"\n", "phase.0.gamma", "missing required key");
   expect_error(replaced(flat_interface, "mu = 0.0", "mu = 0.0\ngamma = 7"), "phase.0.gamma",
@@ -597,7 +602,7 @@ TEST_F(SceneTest, SurfaceTensionKeys) {
                "physics.surface_tension.stabilised", "applies only to model = \"stress\"");
   expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"brackbill\", sigma = 1 }\n",
                "physics.surface_tension.model",
-               "expected \"none\" or a registered model (csf, stress, singularity_free), got \"brackbill\"");
+               "expected \"none\" or a registered model (csf, stress, singularity_free, variational), got \"brackbill\"");
 }
 
 }  // namespace

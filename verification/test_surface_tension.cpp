@@ -148,9 +148,15 @@ TEST(SurfaceTensionRegistry, BuiltInModelsAreRegisteredUnderTheirNames) {
   EXPECT_STREQ(surface_tension_model<2>(SurfaceTensionModel::csf).name, "csf");
   EXPECT_STREQ(surface_tension_model<3>(SurfaceTensionModel::stress).name, "stress");
   EXPECT_STREQ(surface_tension_model<2>(SurfaceTensionModel::singularity_free).name, "singularity_free");
+  EXPECT_STREQ(surface_tension_model<3>(SurfaceTensionModel::variational).name, "variational");
   EXPECT_EQ(surface_tension_model_named("stress"), SurfaceTensionModel::stress);
-  // Only the stress form is pairwise antisymmetric (StressFormConservesMomentumToRoundOff holds it to
-  // round-off; CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce measures the others' drift).
+  // The stress and variational forms are pairwise antisymmetric (StressFormConservesMomentumToRoundOff,
+  // VariationalSurfaceEnergy.PairForcesCancel hold them to round-off; CsfAndSingularityFreeMomentumDriftIsTheNetSurfaceForce
+  // measures the others' drift); only the variational one is an energy gradient with its own geometry.
+  EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::variational).pairwise_antisymmetric);
+  EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::variational).energy_gradient);
+  EXPECT_NE(surface_tension_model<3>(SurfaceTensionModel::variational).compute_geometry, nullptr);
+  EXPECT_EQ(surface_tension_model<3>(SurfaceTensionModel::csf).compute_geometry, nullptr);
   EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::stress).pairwise_antisymmetric);
   EXPECT_TRUE(surface_tension_model<3>(SurfaceTensionModel::stress).pairwise_antisymmetric);
   EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::csf).pairwise_antisymmetric);
@@ -160,7 +166,7 @@ TEST(SurfaceTensionRegistry, BuiltInModelsAreRegisteredUnderTheirNames) {
     surface_tension_model_named("brackbill");
     FAIL() << "an unknown name was accepted";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("registered: csf, stress, singularity_free"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("registered: csf, stress, singularity_free, variational"), std::string::npos) << error.what();
   }
 }
 

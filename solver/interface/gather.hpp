@@ -37,7 +37,10 @@ struct KernelPair {
   const Values* values;  // null: evaluate
 
   Real W() const { return values ? values->W : kernel.W(r); }
-  Vec<K::dim> grad() const { return (values ? values->F : kernel.F(r)) * r_ab; }
+  Real F() const { return values ? values->F : kernel.F(r); }
+  Vec<K::dim> grad() const { return F() * r_ab; }
+  // The kernel Hessian at r_ab applied to v (Kernel::hessian_times; d2W/dr2 is not tabulated).
+  Vec<K::dim> hessian_times(const Vec<K::dim>& v) const { return kernel.hessian_times(r_ab, r, F(), v); }
 };
 
 // fn(b, KernelPair<K>) for every neighbour b of a (for_each_pair_of's pairs, in its order).

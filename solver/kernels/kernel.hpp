@@ -58,6 +58,16 @@ class Kernel {
     return h;
   }
 
+  // The same Hessian applied to v without forming it, when r = |r_ab| is already known:
+  // F v + (d2W/dr2 - F) r^ (r^ . v).
+  Vec<Dim> hessian_times(const Vec<Dim>& r_ab, Real r, const Vec<Dim>& v) const { return hessian_times(r_ab, r, F(r), v); }
+  // The same with F(r) given (a neighbour list's table holds it).
+  Vec<Dim> hessian_times(const Vec<Dim>& r_ab, Real r, Real f, const Vec<Dim>& v) const {
+    Vec<Dim> hv = f * v;
+    if (r > 0) hv += ((d2W_dr2(r) - f) / (r * r) * r_ab.dot(v)) * r_ab;
+    return hv;
+  }
+
   // Gradient with respect to r_a of W(|r_a - r_b|), for r_ab = r_a - r_b: F(|r_ab|) r_ab.
   Vec<Dim> grad(const Vec<Dim>& r_ab) const { return grad(r_ab, r_ab.norm()); }
   // The same when r = |r_ab| is already known.

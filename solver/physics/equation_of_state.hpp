@@ -35,24 +35,33 @@ inline Real tait_compressional_energy(Real rho, Real rho0, Real c, Real gamma) {
   return c * c / gamma * ((std::pow(rho / rho0, gamma - 1) - 1) / (gamma - 1) + rho0 / rho - 1);
 }
 
-// The scene's EOS with the constants of each phase.
+// The compressional energy per unit mass of a uniform background pressure p_b added to either EOS
+// (docs/formulation.md §2), the integral of p_b / rho^2 from rho0: p_b (1/rho0 - 1/rho).
+inline Real background_pressure_energy(Real rho, Real rho0, Real p_b) { return p_b * (1 / rho0 - 1 / rho); }
+
+// The scene's EOS with the constants of each phase and the background pressure p_b (0: none), which
+// shifts every phase's p(rho) by p_b and its energy by background_pressure_energy.
 struct EquationOfState {
   EosType type = EosType::isothermal;
   std::vector<Real> rho0, c, gamma;  // per phase
+  Real background = 0;
 
   Real pressure(int phase, Real rho) const {
     const auto p = static_cast<std::size_t>(phase);
-    return type == EosType::isothermal ? isothermal_pressure(rho, rho0[p], c[p])
-                                       : tait_pressure(rho, rho0[p], c[p], gamma[p]);
+    return (type == EosType::isothermal ? isothermal_pressure(rho, rho0[p], c[p])
+                                        : tait_pressure(rho, rho0[p], c[p], gamma[p])) +
+           background;
   }
   Real density(int phase, Real p) const {
     const auto k = static_cast<std::size_t>(phase);
-    return type == EosType::isothermal ? isothermal_density(p, rho0[k], c[k]) : tait_density(p, rho0[k], c[k], gamma[k]);
+    const Real p_eos = p - background;
+    return type == EosType::isothermal ? isothermal_density(p_eos, rho0[k], c[k]) : tait_density(p_eos, rho0[k], c[k], gamma[k]);
   }
   Real compressional_energy(int phase, Real rho) const {
     const auto p = static_cast<std::size_t>(phase);
-    return type == EosType::isothermal ? isothermal_compressional_energy(rho, rho0[p], c[p])
-                                       : tait_compressional_energy(rho, rho0[p], c[p], gamma[p]);
+    return (type == EosType::isothermal ? isothermal_compressional_energy(rho, rho0[p], c[p])
+                                        : tait_compressional_energy(rho, rho0[p], c[p], gamma[p])) +
+           background_pressure_energy(rho, rho0[p], background);
   }
 };
 

@@ -175,6 +175,7 @@ FluidModel<Dim>::FluidModel(const SceneConfig& scene, const SurfaceTensionModelE
     throw std::invalid_argument("a surface-tension model in place of the scene's needs a scene with one (for sigma)");
   if (!surface_tension && named != SurfaceTensionModel::none) surface_tension_ = &surface_tension_model<Dim>(named);
   eos_.type = scene_.physics.eos;
+  eos_.background = scene_.physics.background_pressure;
   for (const PhaseConfig& phase : scene.phases) {
     eos_.rho0.push_back(phase.rho0);
     eos_.c.push_back(phase.c);
@@ -244,7 +245,7 @@ void FluidModel<Dim>::evaluate(Particles<Dim>& p, const NeighbourList<Dim>& neig
       });
     if (has_surface_tension())
       timers.time("interface", [&] {
-        compute_surface_tension_geometry<Dim>(scene_, context_, p, neighbours, rates.interface, rates.phase_interface,
+        compute_surface_tension_geometry<Dim>(scene_, context_, *surface_tension_, p, neighbours, rates.interface, rates.phase_interface,
                                               rates.phase_color);
       });
     timers.time("pressure", [&] {

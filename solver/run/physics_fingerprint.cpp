@@ -287,6 +287,10 @@ std::vector<FingerprintCase> fingerprint_cases() {
                              "phase.1.mu=0.0", "phase.1.rho0=10.0", "physics.xsph=0.1", "physics.thermal_energy=true",
                              "interface.curvature='difference'"},
                             10));
+  cases.push_back(make_case("rod_variational_quintic", rod_2d,
+                            {"physics.surface_tension={model='variational', sigma=1.0}", "physics.pressure='rho2'",
+                             "physics.background_pressure=100.0"},
+                            10));
   cases.push_back(make_case("capillary_wave_wendland_c4", wave_2d,
                             {"interface.curvature='adami2010'", "physics.shifting=1.0"}, 10));
   cases.push_back(make_case("walled_column_gaussian", column_2d, {}, 10));

@@ -88,6 +88,7 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
   else if (doc.has("physics.artificial_alpha"))
     doc.fail("physics.artificial_alpha", "applies only to viscosity = \"artificial\"");
   physics.xsph = non_negative(doc, "physics.xsph", 0);
+  physics.background_pressure = non_negative(doc, "physics.background_pressure", 0);
   checked(doc, "physics.xsph", physics.xsph, physics.xsph <= 1, "must be <= 1");
   physics.shifting = non_negative(doc, "physics.shifting", 0);
   checked(doc, "physics.shifting", physics.shifting, physics.shifting <= 10, "must be <= 10 (Skillen et al. use 1 to 6)");
@@ -112,6 +113,11 @@ void read_physics_config(SceneDocument& doc, SceneConfig& config) {
     }
   }
   if (st.model != SurfaceTensionModel::none) {
+    if (surface_tension_model<2>(st.model).energy_gradient && config.kernel == KernelType::gaussian)
+      doc.fail("physics.surface_tension.model",
+               "\"" + model + "\" is the exact gradient of a surface energy, which needs a kernel that vanishes with its "
+               "derivatives at the support; the truncated Gaussian does not (its W jumps at 3h): choose another "
+               "[discretization] kernel");
     if (config.phases.size() < 2)
       doc.fail("physics.surface_tension.model", "surface tension needs at least two [[phase]] tables (got " +
                                                     std::to_string(config.phases.size()) + ")");

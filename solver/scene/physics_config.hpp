@@ -25,13 +25,14 @@ enum class IntegratorType { pec, verlet };
 // scene names it by its registered name; -1 is "none"). The built-in models, in registry order:
 struct SurfaceTensionModel {
   int index = -1;
-  static const SurfaceTensionModel none, csf, stress, singularity_free;
+  static const SurfaceTensionModel none, csf, stress, singularity_free, variational;
   friend bool operator==(SurfaceTensionModel, SurfaceTensionModel) = default;
 };
 inline constexpr SurfaceTensionModel SurfaceTensionModel::none{-1};
 inline constexpr SurfaceTensionModel SurfaceTensionModel::csf{0};               // R 4.18
 inline constexpr SurfaceTensionModel SurfaceTensionModel::stress{1};            // R 4.19-4.22
 inline constexpr SurfaceTensionModel SurfaceTensionModel::singularity_free{2};  // R 4.23-4.25
+inline constexpr SurfaceTensionModel SurfaceTensionModel::variational{3};       // docs/formulation.md §4
 
 // One [[physics.surface_tension.pair]] of a scene with three or more phases: the coefficient of
 // the interface between phases i and j.
@@ -65,6 +66,7 @@ struct PhysicsConfig {
   ViscosityModel viscosity = ViscosityModel::none;
   Real artificial_alpha = 0;    // Monaghan alpha (viscosity = "artificial")
   Real xsph = 0;                // XSPH epsilon, 0 = off (R 2.21)
+  Real background_pressure = 0;  // p_b added to every phase's EOS, 0 = off (docs/formulation.md §2)
   Real shifting = 0;            // particle-shifting coefficient A (Skillen et al. 2013), 0 = off
   bool thermal_energy = false;  // evolve u by R 2.19 (only when asked for)
   SurfaceTensionConfig surface_tension;

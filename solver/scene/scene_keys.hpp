@@ -9,7 +9,7 @@
 
 namespace sphst {
 
-inline constexpr std::array<std::string_view, 68> scene_keys{
+inline constexpr std::array<std::string_view, 69> scene_keys{
     "dim",
     "domain.min", "domain.max", "domain.periodic", "domain.walls",
     "discretization.dx", "discretization.kernel", "discretization.hdx", "discretization.hdx_normal",
@@ -26,7 +26,7 @@ inline constexpr std::array<std::string_view, 68> scene_keys{
     "time.t_end", "time.dt", "time.integrator", "time.allow_unstable_dt", "time.blowup_ke_factor",
     "output.every", "output.diagnostics_every", "output.checkpoint_every", "output.fields",
     "physics.density", "physics.eos", "physics.particle_volume", "physics.pressure", "physics.viscosity",
-    "physics.artificial_alpha", "physics.xsph", "physics.shifting", "physics.thermal_energy", "physics.gravity",
+    "physics.artificial_alpha", "physics.xsph", "physics.background_pressure", "physics.shifting", "physics.thermal_energy", "physics.gravity",
     "physics.surface_tension.model", "physics.surface_tension.sigma", "physics.surface_tension.stabilised",
     "physics.surface_tension.pair.#.phases", "physics.surface_tension.pair.#.sigma",
     "interface.normal", "interface.curvature", "interface.reliable_eps",

@@ -29,7 +29,7 @@ Real hydrostatic_pressure(const SceneConfig& scene, const EquationOfState& eos, 
     const Real k1 = f(p), k2 = f(p + 0.5 * dd * k1), k3 = f(p + 0.5 * dd * k2), k4 = f(p + dd * k3);
     return p + dd / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   };
-  Real p = 0;
+  Real p = eos.background;  // at the top (the background pressure, 0 without one)
   for (long long i = whole; i >= 1; --i) p = step(p, -sign * scene.dx * static_cast<Real>(i), sign * scene.dx);  // top down
   return step(p, 0, sign * part);  // x's own part of its cell
 }

@@ -24,18 +24,24 @@ namespace sphst {
 
 // The interface geometries surface tension needs, in arrays allocated once (sized to the
 // particles): `two_phase` from the particles' colour, or, with three or more phases, per_phase[k]
-// from C_k, written into `color` (one value per particle) before phase k's geometry is computed.
+// from C_k, written into `color` (one value per particle) before phase k's geometry is computed;
+// each the model's own geometry when it has one, else that of docs/formulation.md §3.
 template <int Dim>
-void compute_surface_tension_geometry(const SceneConfig& scene, const EvaluationContext& context, const Particles<Dim>& p,
+void compute_surface_tension_geometry(const SceneConfig& scene, const EvaluationContext& context,
+                                      const SurfaceTensionModelEntry<Dim>& model, const Particles<Dim>& p,
                                       const NeighbourList<Dim>& neighbours, InterfaceFields<Dim>& two_phase,
                                       std::span<InterfaceFields<Dim>> per_phase, std::span<Real> color) {
+  const auto geometry = [&](InterfaceFields<Dim>& fields, std::span<const Real> c) {
+    if (model.compute_geometry) model.compute_geometry(scene, context, p, neighbours, c, fields);
+    else compute_interface_geometry(context, scene.interface, p, neighbours, fields, c);
+  };
   if (!scene.physics.surface_tension_phases.multiphase()) {
-    compute_interface_geometry(context, scene.interface, p, neighbours, two_phase);
+    geometry(two_phase, {});
     return;
   }
   for (std::size_t k = 0; k < per_phase.size(); ++k) {
     for (std::size_t s = 0; s < static_cast<std::size_t>(p.size()); ++s) color[s] = p.phase[s] == static_cast<std::int32_t>(k) ? 1 : 0;
-    compute_interface_geometry(context, scene.interface, p, neighbours, per_phase[k], std::span<const Real>(color));
+    geometry(per_phase[k], std::span<const Real>(color));
   }
 }
 

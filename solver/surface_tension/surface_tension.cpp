@@ -8,6 +8,7 @@
 #include "surface_tension/csf_morris2000.hpp"
 #include "surface_tension/singularity_free_morris2000.hpp"
 #include "surface_tension/stress_lafaurie1994.hpp"
+#include "surface_tension/variational_surface_energy.hpp"
 
 namespace sphst {
 
@@ -17,7 +18,7 @@ Real capillary_time_step_limit(Real h, Real rho_avg, Real sigma) {
 
 namespace {
 
-// The registry: one line per model (docs/adding_a_surface_tension_model.md). The first three are
+// The registry: one line per model (docs/adding_a_surface_tension_model.md). The first four are
 // the built-in constants of scene/physics_config.hpp, in this order.
 template <int Dim>
 std::span<const SurfaceTensionModelEntry<Dim>> registry() {
@@ -25,6 +26,7 @@ std::span<const SurfaceTensionModelEntry<Dim>> registry() {
       {"csf", add_csf_acceleration<Dim>, nullptr},
       {"stress", add_stress_acceleration<Dim>, nullptr, true},
       {"singularity_free", add_singularity_free_acceleration<Dim>, singularity_free_force_pressure<Dim>},
+      {"variational", add_variational_acceleration<Dim>, nullptr, true, compute_variational_geometry<Dim>, true},
   };
   return models;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Surface tension of a two-phase scene (docs/formulation.md §4; three or more phases: phase_wise.hpp): the model the scene names,
 // registered in surface_tension.cpp (how to add one: docs/adding_a_surface_tension_model.md), each in its own file (csf_morris2000.hpp,
-// stress_lafaurie1994.hpp, singularity_free_morris2000.hpp). The interface geometry (colour,
+// stress_lafaurie1994.hpp, singularity_free_morris2000.hpp, variational_surface_energy.hpp). The interface geometry (colour,
 // normals, curvature, docs/formulation.md §3) is computed first; a model then adds its
 // acceleration and may replace the pressure the pressure force sees (p*). Called once per
 // evaluation (a function pointer per evaluation, never per pair).
@@ -37,12 +37,20 @@ struct SurfaceTensionInputs {
 // entry: with three or more phases both are called once per phase (surface_tension/phase_wise.hpp)
 // and their terms add up. pairwise_antisymmetric: its force is a sum of pair terms f_ab = -f_ba,
 // so it conserves total momentum to round-off (what check_run_output and the conservation tests hold it to).
+// compute_geometry (null: the interface geometry of docs/formulation.md §3) is a model's own geometry,
+// computed in its place into the same fields from the colour (the particles', or C_k given as `color`);
+// energy_gradient: the force is the exact gradient of the surface energy the diagnostics report, which
+// needs a kernel that vanishes with its derivatives at the support (not the truncated Gaussian).
 template <int Dim>
 struct SurfaceTensionModelEntry {
   const char* name;
   void (*add_acceleration)(const SurfaceTensionInputs<Dim>& in, std::span<Vec<Dim>> acceleration);
   void (*force_pressure)(const SurfaceTensionInputs<Dim>& in, std::span<Real> pressure);
   bool pairwise_antisymmetric = false;
+  void (*compute_geometry)(const SceneConfig& scene, const EvaluationContext& context, const Particles<Dim>& p,
+                           const NeighbourList<Dim>& neighbours, std::span<const Real> color,
+                           InterfaceFields<Dim>& geometry) = nullptr;
+  bool energy_gradient = false;
 };
 
 // The entry for a model (throws std::invalid_argument for none).

@@ -1,7 +1,9 @@
 #pragma once
-// The surface-tension formulas of Morris (2000) (docs/formulation.md §4), each once. Convention
+// The surface-tension formulas of Morris (2000) and of the variational model (docs/formulation.md §4), each once. Convention
 // (§3): n = grad c points into colour 1, kappa = -div n^ (+1/R on a colour-1 disc), so the
 // capillary force sigma kappa n points into the drop.
+#include <cmath>
+
 #include "core/types.hpp"
 
 namespace sphst {
@@ -45,6 +47,27 @@ inline Real singularity_free_pressure(Real p, Real sigma, Real kappa, Real c) { 
 template <int Dim>
 Vec<Dim> singularity_free_acceleration(Real sigma, Real rho_a, Real c_a, const Vec<Dim>& grad_kappa) {
   return (-sigma * c_a / rho_a) * grad_kappa;
+}
+
+// Regularised surface delta of the variational model (docs/formulation.md §4): sqrt(|n|^2 + eps^2) - eps,
+// smooth at n = 0 and 0 there, so that sigma sum_a V_a delta_a is 0 without an interface.
+template <int Dim>
+Real regularised_surface_delta(const Vec<Dim>& n, Real eps) {
+  return std::sqrt(n.squaredNorm() + eps * eps) - eps;
+}
+
+// Its gradient with respect to n: n / sqrt(|n|^2 + eps^2) (the unit normal where |n| >> eps).
+template <int Dim>
+Vec<Dim> regularised_unit_normal(const Vec<Dim>& n, Real eps) {
+  return n / std::sqrt(n.squaredNorm() + eps * eps);
+}
+
+// Variational pair force, the exact -dE_s/dx_k pair term of E_s = sigma sum_a V_a delta_a with the
+// colour-difference normal at fixed V (docs/formulation.md §4):
+// -sigma V_k V_b (c_b - c_k) H_kb (n^_k + n^_b), given H_kb (n^_k + n^_b); antisymmetric in k, b.
+template <int Dim>
+Vec<Dim> surface_energy_pair_force(Real sigma, Real V_k, Real V_b, Real c_k, Real c_b, const Vec<Dim>& H_times_normals) {
+  return (-sigma * V_k * V_b * (c_b - c_k)) * H_times_normals;
 }
 
 // Capillary time-step limit, Brackbill et al. 1992 Eq. 61 / Morris 2000 Eq. 28 (docs/formulation.md §5):

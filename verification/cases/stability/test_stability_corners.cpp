@@ -162,7 +162,9 @@ TEST_P(StabilityBaseCase, RunsTheMapsBaseCaseToItsEnd) {
   EXPECT_NE(v.status, Status::blown_up) << run.blow_up_reason;
   EXPECT_FALSE(run.fixed_dt);
   EXPECT_DOUBLE_EQ(run.samples.back().t, whole.t_end);
-  if (GetParam() != SurfaceTensionModel::stress) EXPECT_EQ(v.status, Status::stable) << v.reasons();
+  if (GetParam() != SurfaceTensionModel::stress) {
+    EXPECT_EQ(v.status, Status::stable) << v.reasons();
+  }
 }
 
 // The blow-up a corner must end in: detected, with its step, time, particle and reason.

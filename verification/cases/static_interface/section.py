@@ -17,14 +17,21 @@ from figures import display_name, finish, plt  # noqa: E402
 from study_io import open_table, read_rows  # noqa: E402
 from report_layout import table_head  # noqa: E402
 
-MODELS = ("csf", "stress", "singularity_free")
+MODELS = ("csf", "stress", "singularity_free", "variational")
 
 
 def configuration(row):
     mu = float(row.get("mu", 0) or 0)
     shifting = float(row.get("shifting", 0) or 0)
     stages = f"{float(row['hdx']):.1f}/{float(row['hdx_normal']):.1f}/{float(row['hdx_curvature']):.1f}"
-    return (row["kernel"], stages, row["model"], mu, shifting)
+    background = float(row.get("background_pressure", 0) or 0)
+    return (row["kernel"], stages, row["model"], mu, shifting, row.get("pressure") or "symmetric", background)
+
+
+def remedy_text(key):
+    """The remedies of a configuration key, e.g. " mu 0.01", " A 2", " rho2 p_b 66.7"."""
+    return ((f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "") +
+            (f" {key[5]}" if key[5] != "symmetric" else "") + (f" p_b {key[6]:g}" if key[6] else ""))
 
 
 def spread(values, fmt):
@@ -55,8 +62,7 @@ def read(dirs):
 
 
 def describe(key):
-    text = f"{key[0]} {key[1]} {key[2]}"
-    return text + (f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "")
+    return f"{key[0]} {key[1]} {key[2]}" + remedy_text(key)
 
 
 def survival(rows):
@@ -100,16 +106,17 @@ def section(out, folders):
     """The section from the study folders (reports/cases.py: the one signature of every case's section)."""
     groups, series, budget = read(folders)
     md = ["## Static flat interface, KE study (docs/formulation.md §6.1)", "",
-          "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A), "
+          "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A, "
+          "pressure form and background pressure p_b), "
           "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "
           "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "
           "interface (max over the run). vmax/vcap: max speed over the capillary speed "
           "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it).", "",
-          *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | seeds | blown up | end t | final dlog10 KE | "
+          *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | pressure, p_b | seeds | blown up | end t | final dlog10 KE | "
                       "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |")]
     for key, rows in sorted(groups.items()):
         f = lambda name: [float(r[name]) for r in rows]
-        md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {len(rows)} | "
+        md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {key[5]}, {key[6]:g} | {len(rows)} | "
                   f"{sum(r['status'] == 'blown_up' for r in rows)} | {spread(f('t_final'), '.3f')} | "
                   f"{spread(f('log10_ke_growth'), '+.2f')} | {spread(f('max_log10_ke_growth'), '+.2f')} | "
                   f"{spread(f('log10_ke_growth_at_gate'), '+.2f') if 'log10_ke_growth_at_gate' in rows[0] else '-'} | "
@@ -132,16 +139,17 @@ def section(out, folders):
     md += compare(groups, lambda k: k[1] == "1.5/1.5/1.5", code_pair,
                   "Larger stage h best: all at 1.5 vs (c) the report's code (normal, curvature at 1.0)")[2]
 
-    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5), sharey=True, sharex=True)
-    for row, (title, wanted) in enumerate((("inviscid (the report's scheme)", lambda k: not k[3] and not k[4]),
-                                           ("with a remedy (mu: Morris viscosity, A: shifting)", lambda k: k[3] or k[4]))):
+    fig, axes = plt.subplots(2, len(MODELS), figsize=(5 * len(MODELS), 8.5), sharey=True, sharex=True)
+    plain = lambda k: not k[3] and not k[4] and k[5] == "symmetric" and not k[6]
+    for row, (title, wanted) in enumerate((("inviscid (the report's scheme)", plain),
+                                           ("with a remedy (mu, A: shifting, p_b)", lambda k: not plain(k)))):
         for ax, model in zip(axes[row], MODELS):
             for key, points in sorted(series.items()):
                 if key[2] != model or key[1] not in ("1.5/1.5/1.5", "1.0/1.0/1.0") or not wanted(key):
                     continue
                 t, ke = zip(*points)
                 style = "-" if key[1] == "1.5/1.5/1.5" else "--"
-                extra = (f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "")
+                extra = remedy_text(key)
                 ax.plot(t, [k - ke[0] for k in ke], style, label=f"{display_name(key[0])} hdx {key[1][:3]}{extra}")
             ax.set_title(f"{display_name(model)}, {title}", fontsize=9)
             ax.grid(alpha=0.3)
@@ -151,10 +159,10 @@ def section(out, folders):
     for ax in axes[1]:
         ax.set_xlabel("t")
     finish(fig, out / "static_interface_ke.png")
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2), sharey=True)
+    fig, axes = plt.subplots(1, len(MODELS), figsize=(5 * len(MODELS), 4.2), sharey=True)
     for ax, model in zip(axes, MODELS):
         for key, points in sorted(budget.items()):
-            if key[:3] != ("quintic", "1.5/1.5/1.5", model) or key[4] or key[3] not in (0, 0.01):
+            if key[:3] != ("quintic", "1.5/1.5/1.5", model) or key[4] or key[3] not in (0, 0.01) or key[6]:
                 continue
             t, kinetic, compressional, surface = zip(*points)
             total = [k + c + s for k, c, s in zip(kinetic, compressional, surface)]

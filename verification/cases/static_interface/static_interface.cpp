@@ -27,6 +27,11 @@ std::string StaticInterfaceConfig::label() const {
     std::snprintf(text, sizeof text, "_shift%g", shifting);
     name += text;
   }
+  if (!pressure.empty()) name += "_" + pressure;
+  if (background_pressure > 0) {
+    std::snprintf(text, sizeof text, "_pb%g", background_pressure);
+    name += text;
+  }
   return name;
 }
 
@@ -53,6 +58,8 @@ StaticInterfaceResult run_static_interface(const StaticInterfaceConfig& config) 
   doc.apply_override("initial.velocity.seed=" + std::to_string(config.seed));
   if (config.mu > 0) cases::override_viscosity(doc, config.mu);
   if (config.shifting > 0) cases::override_number(doc, "physics.shifting", config.shifting);
+  if (!config.pressure.empty()) cases::override_string(doc, "physics.pressure", config.pressure);
+  if (config.background_pressure > 0) cases::override_number(doc, "physics.background_pressure", config.background_pressure);
   const SceneConfig scene = read_scene_config(doc);
 
   Simulation<2> sim(scene, make_particles<2>(scene), config.force);

@@ -30,9 +30,11 @@ struct StaticInterfaceConfig {
   int record_every = 20;
   double mu = 0;        // Morris viscosity of both phases (0: inviscid, as in §6.1)
   double shifting = 0;  // particle-shifting coefficient A (0: off, as in §6.1)
+  std::string pressure;          // [physics] pressure form ("": the scene's, symmetric, as in §6.1)
+  double background_pressure = 0;  // [physics] background_pressure (0: none, as in §6.1)
   // A surface-tension force in place of the model's (the library API; a test's broken force).
   const SurfaceTensionModelEntry<2>* force = nullptr;
-  std::string label() const;  // e.g. "quintic_hdx1.5_n1.5_k1.5_csf_seed1", "..._mu0.01", "..._shift2"
+  std::string label() const;  // e.g. "quintic_hdx1.5_n1.5_k1.5_csf_seed1", "..._mu0.01", "..._shift2", "..._rho2_pb66.7"
 };
 
 struct StaticInterfaceSample {
