@@ -5,6 +5,7 @@
 // across 0.5, so none sits on an interface), where the cost per particle-step should stay flat,
 // with dt scaled as the capillary limit, dx^1.5. items_per_second = particle-steps per second;
 // the counters us_STAGE are the step's own stage timers, microseconds per step.
+// BM_ModelStep: the same step for each registered surface-tension model.
 // Run: ./build/benchmarks/bench_static_interface [--benchmark_filter=Scaling]
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "step_benchmark.hpp"
+#include "surface_tension/surface_tension.hpp"
 #include "target_scene.hpp"
 
 namespace sphst {
@@ -31,6 +33,23 @@ void BM_TargetStep(benchmark::State& state) {
   run_steps<2>(state, scene, peer_dt, static_cast<int>(state.range(1)));
 }
 BENCHMARK(BM_TargetStep)->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// range(0): the registered surface-tension model (registry order), range(1): threads; quintic hdx 1.5,
+// the same scene and dt for each, so a model's cost against CSF's is a ratio within one run. The
+// variational model adds the background pressure 10 sigma/h (docs/formulation.md §4) without which the
+// lattice flies apart within 20 steps; it costs one addition per particle.
+void BM_ModelStep(benchmark::State& state) {
+  const SurfaceTensionModel model{static_cast<int>(state.range(0))};
+  const char* name = surface_tension_model<2>(model).name;
+  SceneConfig scene = target_scene<2>("quintic", name, peer_dx);
+  if (model == SurfaceTensionModel::variational) scene.physics.background_pressure = 10 / scene.h();
+  state.SetLabel(std::string("quintic hdx 1.5 ") + name);
+  run_steps<2>(state, scene, peer_dt, static_cast<int>(state.range(1)));
+}
+BENCHMARK(BM_ModelStep)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, static_cast<int>(all_surface_tension_models().size()) - 1, 1), {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // range(0): particles wanted (2 nx^2 of them), range(1): threads, range(2): pair storage (0
 // full, 1 compact); cubic.

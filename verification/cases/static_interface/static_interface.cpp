@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "case_scene.hpp"
+#include "interface/geometry_stages.hpp"
 #include "run/simulation.hpp"
 #include "run/time_loop.hpp"
 #include "scene/scene_document.hpp"
@@ -30,6 +32,10 @@ std::string StaticInterfaceConfig::label() const {
   if (!pressure.empty()) name += "_" + pressure;
   if (background_pressure > 0) {
     std::snprintf(text, sizeof text, "_pb%g", background_pressure);
+    name += text;
+  }
+  if (relax_time > 0) {
+    std::snprintf(text, sizeof text, "_relax%g", relax_time);
     name += text;
   }
   return name;
@@ -61,16 +67,40 @@ StaticInterfaceResult run_static_interface(const StaticInterfaceConfig& config) 
   if (!config.pressure.empty()) cases::override_string(doc, "physics.pressure", config.pressure);
   if (config.background_pressure > 0) cases::override_number(doc, "physics.background_pressure", config.background_pressure);
   const SceneConfig scene = read_scene_config(doc);
+  Particles<2> initial = make_particles<2>(scene);  // in id order, with the scene's initial velocities
+  if (config.relax_time > 0) {
+    SceneDocument relax_doc = doc;
+    cases::override_viscosity(relax_doc, config.relax_mu);
+    relax_doc.apply_override("initial.velocity={type=\"zero\"}");
+    cases::override_number(relax_doc, "time.t_end", config.relax_time);
+    const SceneConfig relax_scene = read_scene_config(relax_doc);
+    Simulation<2> relax(relax_scene, make_particles<2>(relax_scene), config.force);
+    const LoopEnd end = run_time_loop(relax, TimeLoop{.t_end = config.relax_time, .blowup_ke_factor = 1e300},
+                                      [](const StepReport&) {});
+    const Particles<2>& relaxed = relax.particles();
+    for (std::size_t a = 0; a < static_cast<std::size_t>(relaxed.owned); ++a) {
+      if (!relaxed.position[a].allFinite())
+        throw std::runtime_error("static interface: the relaxation of " + config.label() + " blew up at t = " +
+                                 std::to_string(end.t));
+      initial.position[static_cast<std::size_t>(relaxed.id[a])] = relaxed.position[a];
+    }
+  }
 
-  Simulation<2> sim(scene, make_particles<2>(scene), config.force);
+  Simulation<2> sim(scene, std::move(initial), config.force);
 
   const Real dx = scene.dx, lower = 0.25, upper = 0.75, margin = 1.5 * dx;
   const Real capillary_speed = std::sqrt(config.sigma / (scene.phases[0].rho0 * dx));
   StaticInterfaceResult result;
   result.config = config;
+  // The thickness reads the smoothed colour of docs/formulation.md §3, computed here whatever geometry the
+  // model uses (the variational model's has none), with the normal stage's kernel.
+  InterfaceFields<2> g;
   auto record = [&](Real t, const Diagnostics& d) {
     const auto& p = sim.particles();
-    const auto& g = sim.rates().interface;
+    g.resize(p.size());
+    compute_volumes(p, g);
+    with_stage_kernel<2>(sim.model().context(), sim.model().context().normal,
+                         [&](const auto& kernel) { compute_smoothed_color(p, sim.neighbours(), kernel, g); });
     int crossed = 0;
     Index diffuse = 0;
     for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {

@@ -32,9 +32,13 @@ struct StaticInterfaceConfig {
   double shifting = 0;  // particle-shifting coefficient A (0: off, as in §6.1)
   std::string pressure;          // [physics] pressure form ("": the scene's, symmetric, as in §6.1)
   double background_pressure = 0;  // [physics] background_pressure (0: none, as in §6.1)
+  // > 0: start from a relaxed arrangement instead of the lattice: the same scene from rest with Morris
+  // viscosity relax_mu run to relax_time, then its positions with the scene's own initial velocities.
+  double relax_time = 0;
+  double relax_mu = 0.05;
   // A surface-tension force in place of the model's (the library API; a test's broken force).
   const SurfaceTensionModelEntry<2>* force = nullptr;
-  std::string label() const;  // e.g. "quintic_hdx1.5_n1.5_k1.5_csf_seed1", "..._mu0.01", "..._shift2", "..._rho2_pb66.7"
+  std::string label() const;  // e.g. "quintic_hdx1.5_n1.5_k1.5_csf_seed1", "..._mu0.01", "..._shift2", "..._rho2_pb66.7_relax1"
 };
 
 struct StaticInterfaceSample {

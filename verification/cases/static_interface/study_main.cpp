@@ -1,6 +1,6 @@
 // The static-interface KE study (docs/formulation.md §6.1; issue: surface tension):
 //   static_interface_study OUT_DIR [--quick] [--kernel NAME] [--model NAME] [--seed N] [--base-h] [--stages LIST]
-//                          [--mu MU] [--shifting A] [--pressure FORM] [--background-pressure PB] [--t-end T]
+//                          [--mu MU] [--shifting A] [--pressure FORM] [--background-pressure PB] [--relax T] [--t-end T]
 // sweeps kernel x (hdx, per-stage hdx) x model x seed, writes OUT_DIR/static_interface_summary.csv
 // (one row per configuration), OUT_DIR/static_interface_series.csv (the recorded samples) and
 // OUT_DIR/provenance.json (reports/SCHEMA.md).
@@ -10,7 +10,9 @@
 // every stage; --stages: these h sets, e.g. "1.0/1.0/1.0,1.0/1.0/1.5" (hdx/normal/curvature). --mu, --shifting: the remedies studied beyond the report
 // (Morris viscosity of both phases; particle shifting), added to every configuration; --pressure,
 // --background-pressure: the pressure form and a background pressure p_b (what the variational model
-// needs: docs/formulation.md §4), added to every configuration; --t-end: the end time.
+// needs: docs/formulation.md §4), added to every configuration; --relax T: start each run from the
+// arrangement its scene relaxes to from rest with Morris viscosity 0.05 by t = T (not the lattice);
+// --t-end: the end time.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
   std::filesystem::path out;
   bool quick = false, base_h = false;
   std::string only_stages, only_kernel;
-  double mu = 0, shifting = 0, background_pressure = 0, t_end = 0;
+  double mu = 0, shifting = 0, background_pressure = 0, t_end = 0, relax = 0;
   std::string pressure;
   unsigned only_seed = 0;
   std::vector<std::string> model_names;
@@ -49,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--pressure", pressure, "pressure form ([physics] pressure)")->check(CLI::IsMember({"symmetric", "rho2", "hu_adams"}));
   app.add_option("--background-pressure", background_pressure, "background pressure p_b")
       ->check(sphst::cli::number_above(0, true));
+  app.add_option("--relax", relax, "start from the arrangement relaxed from rest with mu = 0.05 to this time")
+      ->check(sphst::cli::number_above(0));
   app.add_option("--t-end", t_end, "end time (default 0.5, 0.2 with --quick)")->check(sphst::cli::number_above(0));
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
@@ -82,11 +86,13 @@ int main(int argc, char** argv) {
   cases::StudyRecord record(
       out, quick ? "static_interface_quick" : "static_interface", argc, argv,
       {{"static_interface_summary.csv",
-        {"kernel", "hdx", "hdx_normal", "hdx_curvature", "model", "seed", "mu", "shifting", "pressure", "background_pressure"},
-        "one run: kernel, stage smoothing lengths, model, seed, viscosity, shifting, pressure form and background pressure"},
+        {"kernel", "hdx", "hdx_normal", "hdx_curvature", "model", "seed", "mu", "shifting", "pressure", "background_pressure",
+         "relax"},
+        "one run: kernel, stage smoothing lengths, model, seed, viscosity, shifting, pressure form, background pressure and "
+        "relaxation time"},
        {"static_interface_series.csv", {"label", "t"}, "one sample of one run"}});
   std::ofstream summary(out / "static_interface_summary.csv"), series(out / "static_interface_series.csv");
-  summary << "label,kernel,hdx,hdx_normal,hdx_curvature,model,seed,mu,shifting,pressure,background_pressure,status,t_final,steps,wall_seconds,log10_ke_growth,"
+  summary << "label,kernel,hdx,hdx_normal,hdx_curvature,model,seed,mu,shifting,pressure,background_pressure,relax,status,t_final,steps,wall_seconds,log10_ke_growth,"
              "max_log10_ke_growth,log10_ke_growth_at_gate,max_crossed,final_max_speed_over_capillary,final_thickness\n";
   series << "label,t,log10_mean_ke,max_speed_over_capillary,kinetic,compressional,surface,crossed,thickness\n";
   for (KernelType kernel : kernels)
@@ -106,6 +112,7 @@ int main(int argc, char** argv) {
           c.shifting = shifting;
           c.pressure = pressure;
           c.background_pressure = background_pressure;
+          c.relax_time = relax;
           const StaticInterfaceResult r = run_static_interface(c);
           const auto& last = r.samples.back();
           std::printf("%-48s %-9s t %.3f  dlog10KE %+.2f (max %+.2f)  crossed %d  vmax/vcap %.3f  thickness %.4f  %.0f s\n",
@@ -114,7 +121,7 @@ int main(int argc, char** argv) {
           std::fflush(stdout);
           summary << c.label() << ',' << kernel_name(kernel) << ',' << s.hdx << ',' << s.normal << ',' << s.curvature << ','
                   << surface_tension_model<2>(model).name << ',' << seed << ',' << mu << ',' << shifting << ','
-                  << (pressure.empty() ? "symmetric" : pressure) << ',' << background_pressure << ',' << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.wall_seconds << ','
+                  << (pressure.empty() ? "symmetric" : pressure) << ',' << background_pressure << ',' << relax << ',' << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.wall_seconds << ','
                   << r.log10_ke_growth() << ',' << r.max_log10_ke_growth() << ',' << r.log10_ke_growth_at_gate << ',' << r.max_crossed() << ','
                   << last.max_speed_over_capillary << ',' << last.thickness << '\n';
           for (const auto& x : r.samples)
