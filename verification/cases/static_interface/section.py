@@ -25,13 +25,15 @@ def configuration(row):
     shifting = float(row.get("shifting", 0) or 0)
     stages = f"{float(row['hdx']):.1f}/{float(row['hdx_normal']):.1f}/{float(row['hdx_curvature']):.1f}"
     background = float(row.get("background_pressure", 0) or 0)
-    return (row["kernel"], stages, row["model"], mu, shifting, row.get("pressure") or "symmetric", background)
+    relax = float(row.get("relax", 0) or 0)
+    return (row["kernel"], stages, row["model"], mu, shifting, row.get("pressure") or "symmetric", background, relax)
 
 
 def remedy_text(key):
-    """The remedies of a configuration key, e.g. " mu 0.01", " A 2", " rho2 p_b 66.7"."""
+    """The remedies of a configuration key, e.g. " mu 0.01", " A 2", " rho2 p_b 66.7 relaxed 2"."""
     return ((f" mu {key[3]:g}" if key[3] else "") + (f" A {key[4]:g}" if key[4] else "") +
-            (f" {key[5]}" if key[5] != "symmetric" else "") + (f" p_b {key[6]:g}" if key[6] else ""))
+            (f" {key[5]}" if key[5] != "symmetric" else "") + (f" p_b {key[6]:g}" if key[6] else "") +
+            (f" relaxed {key[7]:g}" if key[7] else ""))
 
 
 def spread(values, fmt):
@@ -107,16 +109,16 @@ def section(out, folders):
     groups, series, budget = read(folders)
     md = ["## Static flat interface, KE study (docs/formulation.md §6.1)", "",
           "Per configuration (kernel, hdx/normal-stage hdx/curvature-stage hdx, model, Morris mu, shifting A, "
-          "pressure form and background pressure p_b), "
+          "pressure form, background pressure p_b and, for a relaxed start, the relaxation time), "
           "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "
           "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "
           "interface (max over the run). vmax/vcap: max speed over the capillary speed "
           "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it).", "",
-          *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | pressure, p_b | seeds | blown up | end t | final dlog10 KE | "
+          *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | pressure, p_b, relaxed | seeds | blown up | end t | final dlog10 KE | "
                       "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |")]
     for key, rows in sorted(groups.items()):
         f = lambda name: [float(r[name]) for r in rows]
-        md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {key[5]}, {key[6]:g} | {len(rows)} | "
+        md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {key[5]}, {key[6]:g}, {key[7]:g} | {len(rows)} | "
                   f"{sum(r['status'] == 'blown_up' for r in rows)} | {spread(f('t_final'), '.3f')} | "
                   f"{spread(f('log10_ke_growth'), '+.2f')} | {spread(f('max_log10_ke_growth'), '+.2f')} | "
                   f"{spread(f('log10_ke_growth_at_gate'), '+.2f') if 'log10_ke_growth_at_gate' in rows[0] else '-'} | "
@@ -139,8 +141,23 @@ def section(out, folders):
     md += compare(groups, lambda k: k[1] == "1.5/1.5/1.5", code_pair,
                   "Larger stage h best: all at 1.5 vs (c) the report's code (normal, curvature at 1.0)")[2]
 
+    energy_gradient = [(key, points) for key, points in sorted(budget.items()) if key[2] == "variational" and key[5] == "rho2"]
+    if energy_gradient:
+        md += ["", "### The variational model's energy (seed 1)", "",
+               "Its force is the exact gradient of the surface energy E_s (docs/formulation.md §4.4), so kinetic + "
+               "compressional + surface energy is conserved to the integrator's O(dt^2). E_s at the start of the "
+               "inviscid run over sigma L (L = 1, the two interfaces' length) is what the discrete measure counts for "
+               "that arrangement (1 on the lattice).", "",
+               *table_head("| configuration | E_s(0) / sigma L | E_s range / sigma L | max KE / KE(0) | max abs(E - E(0)) / E(0) |")]
+        for key, points in energy_gradient:
+            total = [k + c + e for _, k, c, e in points]
+            md.append(f"| {describe(key)} | {points[0][3]:.4f} | [{min(p[3] for p in points):.4f}, "
+                      f"{max(p[3] for p in points):.4f}] | {max(p[1] for p in points) / points[0][1]:.2f} | "
+                      f"{max(abs(e - total[0]) for e in total) / total[0]:.1e} |")
+        md.append("")
+
     fig, axes = plt.subplots(2, len(MODELS), figsize=(5 * len(MODELS), 8.5), sharey=True, sharex=True)
-    plain = lambda k: not k[3] and not k[4] and k[5] == "symmetric" and not k[6]
+    plain = lambda k: not k[3] and not k[4] and k[5] == "symmetric" and not k[6] and not k[7]
     for row, (title, wanted) in enumerate((("inviscid (the report's scheme)", plain),
                                            ("with a remedy (mu, A: shifting, p_b)", lambda k: not plain(k)))):
         for ax, model in zip(axes[row], MODELS):
@@ -162,7 +179,7 @@ def section(out, folders):
     fig, axes = plt.subplots(1, len(MODELS), figsize=(5 * len(MODELS), 4.2), sharey=True)
     for ax, model in zip(axes, MODELS):
         for key, points in sorted(budget.items()):
-            if key[:3] != ("quintic", "1.5/1.5/1.5", model) or key[4] or key[3] not in (0, 0.01) or key[6]:
+            if key[:3] != ("quintic", "1.5/1.5/1.5", model) or key[4] or key[3] not in (0, 0.01) or key[6] or key[7]:
                 continue
             t, kinetic, compressional, surface = zip(*points)
             total = [k + c + s for k, c, s in zip(kinetic, compressional, surface)]
