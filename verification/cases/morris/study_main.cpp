@@ -1,6 +1,6 @@
 // The Morris (2000) drop cases over models and resolutions (docs/formulation.md §6.3-6.5):
 //   morris_study CASE OUT_DIR [--quick] [--model NAME] [--kernel K] [--hdx H] [--resolution N] [--mu MU]
-//                [--t-end T] [--study NAME]
+//                [--t-end T] [--study NAME] [--set KEY=VALUE ...]
 // CASE: equilibrium_rod (pressure jump vs sigma/R, parasitic currents; 25/50/100 across, t = 2),
 // square_droplet (final radius and jump vs the equal-area circle; 40/80 across, t = 3),
 // oscillating_rod (periods of the deformation moment, quarter-drop centre and x semi-axis, with the
@@ -18,6 +18,7 @@
 // across the box, viscosity, end time (instead of the plan's; a gate's run: reports/gate_baselines.py); --kernel, --hdx: instead of the scene's (Morris: quintic, 1.5; 3D: wendland_c2, 1.5);
 // --study: the study name its record gives (default morris_CASE, morris_CASE_quick), so that a
 // study made of these runs (verification/cases/accuracy_cost/section.py) is not read as the Morris study itself.
+// --set: scene overrides for every run (e.g. physics.background_pressure=333.3), not named in the labels.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
   int only_resolution = 0;
   std::optional<double> only_mu, hdx, t_end;  // hdx, kernel: the scene's when not given
   std::string kernel_choice;
-  std::vector<std::string> model_names;
+  std::vector<std::string> model_names, sets;
   app.add_option("case", case_name, "the drop case")
       ->required()
       ->check(cases::accepted_by([](const std::string& name) { parse_drop_case(name); }, "CASE"));
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
   app.add_option("--mu", only_mu, "only this viscosity")->check(sphst::cli::number_above(0, true));
   app.add_option("--t-end", t_end, "this end time instead of the plan's")->check(sphst::cli::number_above(0));
   app.add_option("--study", study, "the study name its record gives");
+  app.add_option("--set", sets, "a scene override KEY=VALUE applied to every run, as sphst run --set (repeatable; "
+                                "not in the run labels: give the record its own --study)");
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   const DropCase drop_case = parse_drop_case(case_name);
   const std::optional<KernelType> kernel =
@@ -133,6 +136,7 @@ int main(int argc, char** argv) {
           c.particles_across = n;
           c.mu = mu;
           c.t_end = plan.t_end;
+          c.overrides = sets;
           c.record_every = study_record_every(c);
           const DropCaseResult r = run_drop_case(c);
           c = r.config;  // with the kernel and hdx it ran with
