@@ -603,6 +603,11 @@ TEST_F(SceneTest, SurfaceTensionKeys) {
   expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"brackbill\", sigma = 1 }\n",
                "physics.surface_tension.model",
                "expected \"none\" or a registered model (csf, stress, singularity_free, variational), got \"brackbill\"");
+  // The variational model is the exact gradient of a surface energy: the truncated Gaussian, whose W jumps at
+  // its cutoff, has none (solver/surface_tension/variational_surface_energy.hpp).
+  expect_error(replaced(flat_interface, "kernel = \"quintic\"", "kernel = \"gaussian\"") +
+                   "\n[physics]\nsurface_tension = { model = \"variational\", sigma = 1 }\n",
+               "physics.surface_tension.model", "truncated Gaussian", false);
 }
 
 }  // namespace

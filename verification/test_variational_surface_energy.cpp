@@ -2,7 +2,7 @@
 // its force is minus the gradient of the surface energy the diagnostics report, by central differences
 // of that energy; its pair terms cancel, so the total force is round-off on drops, bands and jittered
 // clouds in 2D and 3D; E_s is rotation invariant, so the total torque is round-off away from a
-// periodic wrap; the truncated Gaussian is refused. Everything over test::BruteForceNeighbours.
+// periodic wrap (test_scene.cpp: the truncated Gaussian is refused). Everything over test::BruteForceNeighbours.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -17,7 +17,6 @@
 #include "interface_test_support.hpp"
 #include "physics/evaluation_context.hpp"
 #include "scene/scene_config.hpp"
-#include "scene/scene_document.hpp"
 #include "setup/make_particles.hpp"
 #include "surface_tension/variational_surface_energy.hpp"
 
@@ -273,45 +272,6 @@ TEST(VariationalSurfaceEnergy, OneColourHasNoEnergy) {
   s.regions.clear();
   const Evaluator<2> e{s};
   EXPECT_EQ(e.energy(shape_particles<2>(s, Shape::drop)), 0.0);
-}
-
-// The truncated Gaussian's W jumps at its cutoff, so no energy built on it has a smooth gradient:
-// a scene that asks for it is refused, naming the key and the reason.
-TEST(VariationalSurfaceEnergy, RefusesTheTruncatedGaussian) {
-  const std::string scene = R"(dim = 2
-[domain]
-min = [0.0, 0.0]
-max = [1.0, 1.0]
-periodic = [true, true]
-[discretization]
-dx = 0.05
-kernel = "gaussian"
-hdx = 1.2
-[[phase]]
-name = "a"
-rho0 = 1.0
-c = 20.0
-[[phase]]
-name = "b"
-rho0 = 1.0
-c = 20.0
-[physics]
-surface_tension = { model = "variational", sigma = 1.0 }
-[time]
-t_end = 1.0
-dt = "auto"
-[output]
-every = 10
-)";
-  SceneDocument document = SceneDocument::parse(scene, "gaussian.toml");
-  try {
-    (void)read_scene_config(document);
-    FAIL() << "the truncated Gaussian was accepted";
-  } catch (const SceneError& error) {
-    EXPECT_EQ(error.file(), "gaussian.toml");
-    EXPECT_EQ(error.key(), "physics.surface_tension.model");
-    EXPECT_NE(error.reason().find("truncated Gaussian"), std::string::npos) << error.what();
-  }
 }
 
 }  // namespace

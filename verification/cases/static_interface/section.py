@@ -14,7 +14,7 @@ from collections import defaultdict
 
 from figures import display_name, finish, plt  # noqa: E402
 
-from study_io import open_table, read_rows  # noqa: E402
+from study_io import open_table, read_record, read_rows  # noqa: E402
 from report_layout import table_head  # noqa: E402
 
 MODELS = ("csf", "stress", "singularity_free", "variational")
@@ -47,7 +47,9 @@ def read(dirs):
     for d in dirs:
         d = pathlib.Path(d)
         summary = read_rows(d / "static_interface_summary.csv")
+        commit = ((read_record(d) or {}).get("provenance") or {}).get("git_commit", "?")
         for row in summary:
+            row["made_by"] = commit.removesuffix("-dirty")[:7] + ("-dirty" if commit.endswith("-dirty") else "")
             groups[configuration(row)].append(row)
         labels = {row["label"]: configuration(row) for row in summary}
         seeds = {row["label"]: row["seed"] for row in summary}
@@ -113,9 +115,10 @@ def section(out, folders):
           "mean [min, max] over seeds. dlog10 KE: log10 of mean KE per particle at the end minus at t = 0 "
           "(+3 = blown up: KE > 1000 x start). crossed: particles more than 1.5 dx across their initial "
           "interface (max over the run). vmax/vcap: max speed over the capillary speed "
-          "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it).", "",
+          "sqrt(sigma/(rho dx)) = 10, the largest over the run (the initial speed is 0.005 of it). made by: the "
+          "commit of the study build that made the row's runs.", "",
           *table_head("| kernel | hdx (all/normal/curv.) | model | mu | A | pressure, p_b, relaxed | seeds | blown up | end t | final dlog10 KE | "
-                      "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness |")]
+                      "max dlog10 KE | dlog10 KE at t = 0.05 | crossed | vmax/vcap | thickness | made by |")]
     for key, rows in sorted(groups.items()):
         f = lambda name: [float(r[name]) for r in rows]
         md.append(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]:g} | {key[4]:g} | {key[5]}, {key[6]:g}, {key[7]:g} | {len(rows)} | "
@@ -123,7 +126,7 @@ def section(out, folders):
                   f"{spread(f('log10_ke_growth'), '+.2f')} | {spread(f('max_log10_ke_growth'), '+.2f')} | "
                   f"{spread(f('log10_ke_growth_at_gate'), '+.2f') if 'log10_ke_growth_at_gate' in rows[0] else '-'} | "
                   f"{spread(f('max_crossed'), '.0f')} | {spread(f('peak_speed_over_capillary'), '.3f')} | "
-                  f"{spread(f('final_thickness'), '.4f')} |")
+                  f"{spread(f('final_thickness'), '.4f')} | {', '.join(sorted({r['made_by'] for r in rows}))} |")
     md.append("")
     md.append("### The seed report's conclusions")
     md.append("")
@@ -148,12 +151,13 @@ def section(out, folders):
                "compressional + surface energy is conserved to the integrator's O(dt^2). E_s at the start of the "
                "inviscid run over sigma L (L = 1, the two interfaces' length) is what the discrete measure counts for "
                "that arrangement (1 on the lattice).", "",
-               *table_head("| configuration | E_s(0) / sigma L | E_s range / sigma L | max KE / KE(0) | max abs(E - E(0)) / E(0) |")]
+               *table_head("| configuration | E_s(0) / sigma L | E_s range / sigma L | max KE / KE(0) | max abs(E - E(0)) / E(0) | made by |")]
         for key, points in energy_gradient:
             total = [k + c + e for _, k, c, e in points]
             md.append(f"| {describe(key)} | {points[0][3]:.4f} | [{min(p[3] for p in points):.4f}, "
                       f"{max(p[3] for p in points):.4f}] | {max(p[1] for p in points) / points[0][1]:.2f} | "
-                      f"{max(abs(e - total[0]) for e in total) / total[0]:.1e} |")
+                      f"{max(abs(e - total[0]) for e in total) / total[0]:.1e} | "
+                      f"{', '.join(sorted({r['made_by'] for r in groups[key]}))} |")
         md.append("")
 
     fig, axes = plt.subplots(2, len(MODELS), figsize=(5 * len(MODELS), 8.5), sharey=True, sharex=True)

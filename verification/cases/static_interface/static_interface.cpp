@@ -21,23 +21,16 @@ std::string StaticInterfaceConfig::label() const {
   std::snprintf(text, sizeof text, "%s_hdx%.1f_n%.1f_k%.1f_%s_seed%u", std::string(kernel_name(kernel)).c_str(), hdx,
                 hdx_normal, hdx_curvature, surface_tension_model<2>(model).name, seed);
   std::string name = text;
-  if (mu > 0) {
-    std::snprintf(text, sizeof text, "_mu%g", mu);
+  const auto add = [&](const char* tag, double value) {  // "_TAG%g" for a remedy that is on (value > 0)
+    if (value <= 0) return;
+    std::snprintf(text, sizeof text, "_%s%g", tag, value);
     name += text;
-  }
-  if (shifting > 0) {
-    std::snprintf(text, sizeof text, "_shift%g", shifting);
-    name += text;
-  }
+  };
+  add("mu", mu);
+  add("shift", shifting);
   if (!pressure.empty()) name += "_" + pressure;
-  if (background_pressure > 0) {
-    std::snprintf(text, sizeof text, "_pb%g", background_pressure);
-    name += text;
-  }
-  if (relax_time > 0) {
-    std::snprintf(text, sizeof text, "_relax%g", relax_time);
-    name += text;
-  }
+  add("pb", background_pressure);
+  add("relax", relax_time);
   return name;
 }
 
