@@ -34,17 +34,19 @@ SceneConfig ratio_1000_band() {
   return scene;
 }
 
-// max |E - E0| / E0 over `steps` steps of dt.
-Real max_energy_error(SceneConfig scene, Real dt, int steps, IntegratorType integrator) {
+// max |B - B0| / B0 over `steps` steps of dt, B the energy budget (total energy plus viscous
+// dissipation: the total energy alone without viscosity); `dissipated`: D / B0 at the end.
+Real max_energy_error(SceneConfig scene, Real dt, int steps, IntegratorType integrator, Real* dissipated = nullptr) {
   scene.time.integrator = integrator;
   scene.initial_velocity = {InitialVelocityConfig::Type::random, 1.0, 1};
   Simulation<2> sim(scene, make_particles<2>(scene));
-  const Real e0 = sim.diagnostics().total_energy();
+  const Real e0 = sim.diagnostics().energy_budget();
   Real worst = 0;
   for (int s = 0; s < steps; ++s) {
     sim.step(dt);
-    worst = std::max(worst, std::abs(sim.diagnostics().total_energy() - e0));
+    worst = std::max(worst, std::abs(sim.diagnostics().energy_budget() - e0));
   }
+  if (dissipated) *dissipated = sim.diagnostics().viscous_dissipation / e0;
   return worst / e0;
 }
 
@@ -73,6 +75,34 @@ TEST(TimeIntegration, PredictorCorrectorEnergyErrorIsSecondOrder) {
   const Real order = std::log2(e1 / e2);
   std::cout << "PEC max |E - E0|/E0: " << e1 << ", " << e2 << "; observed order " << order << "\n";
   EXPECT_GT(order, 1.75);  // midpoint: second order (not symplectic, so no bounded-error guarantee)
+}
+
+// With Morris viscosity (mu = 0.01: the random lattice-scale motion loses most of its kinetic energy
+// by t = 0.04) the energy lost equals the viscous dissipation D to the integrator's order: the budget
+// E + D errs by O(dt^2) with Verlet and the predictor-corrector alike (docs/formulation.md §2), while D
+// itself is O(1) of the energy, so leaving it out would fail by orders of magnitude.
+TEST(TimeIntegration, EnergyLostEqualsViscousDissipationToSecondOrder) {
+  SceneConfig scene = one_phase_box();
+  scene.phases[0].mu = 0.01;
+  scene.physics.viscosity = ViscosityModel::morris;
+  // dt from 0.7 of the sound limit down by halves (the predictor-corrector, whose error is not yet
+  // asymptotic there, from half of it) to t = 0.04.
+  for (IntegratorType integrator : {IntegratorType::verlet, IntegratorType::pec}) {
+    const int n = integrator == IntegratorType::verlet ? 100 : 200;
+    Real d1 = 0, d3 = 0;
+    const Real e1 = max_energy_error(scene, 0.04 / n, n, integrator, &d1);
+    const Real e2 = max_energy_error(scene, 0.02 / n, 2 * n, integrator);
+    const Real e3 = max_energy_error(scene, 0.01 / n, 4 * n, integrator, &d3);
+    const Real order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
+    std::cout << (integrator == IntegratorType::verlet ? "Verlet" : "PEC") << ", mu 0.01: D/E0 = " << d1 << " ... " << d3
+              << "; max |E + D - E0|/E0 = " << e1 << ", " << e2 << ", " << e3 << "; observed orders " << order12 << ", "
+              << order23 << "\n";
+    EXPECT_GT(d3, 0.1);                   // the viscosity takes a good part of the energy
+    EXPECT_LT(e1, 1e-2 * d1);             // and the budget holds far below that
+    EXPECT_NEAR(order12, 2.0, 0.25);      // second order, as without viscosity above
+    EXPECT_NEAR(order23, 2.0, 0.25);
+    EXPECT_GT(e3, 1e-10);
+  }
 }
 
 TEST(TimeIntegration, NumberDensityHuAdamsConservesEnergyAtDensityRatio1000) {

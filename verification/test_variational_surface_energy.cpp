@@ -227,11 +227,13 @@ TEST(VariationalSurfaceEnergy, TotalTorqueVanishesInAnOpenBox) {
 
 // max |E - E0| / E0 of the total energy (kinetic + compressional + surface) over t in [0, 2e-3] of the
 // §6.1 band at dx = 0.02 (random velocities 0.05), inviscid, summation density, rho2, Verlet, fixed dt,
-// with the background pressure p_b.
-Real max_energy_error(Real dt, Real background_pressure) {
+// with the background pressure p_b, and Morris viscosity mu > 0 when given (the error then is that of the
+// budget E + D, D the viscous dissipation; `dissipated`: D / E0 at the end).
+Real max_energy_error(Real dt, Real background_pressure, Real mu = 0, Real* dissipated = nullptr) {
   SceneConfig s = test::box_scene(2, 0.5, 0.02, KernelType::quintic, 1.5, true);
   s.domain_max[1] = 1.0;
-  s.phases = {{"outer", 1.0, 20.0, 0.0}, {"band", 1.0, 20.0, 0.0}};
+  s.phases = {{"outer", 1.0, 20.0, mu}, {"band", 1.0, 20.0, mu}};
+  if (mu > 0) s.physics.viscosity = ViscosityModel::morris;
   s.physics.pressure = PressureForm::rho2;
   s.physics.background_pressure = background_pressure;
   s.physics.surface_tension = {SurfaceTensionModel::variational, 1.0, false};
@@ -239,13 +241,14 @@ Real max_energy_error(Real dt, Real background_pressure) {
   s.regions = {test::band_region(0.25, 0.75)};
   s.initial_velocity = {InitialVelocityConfig::Type::random, 0.05, 1};
   Simulation<2> sim(s, make_particles<2>(s));
-  const Real e0 = sim.diagnostics().total_energy();
+  const Real e0 = sim.diagnostics().energy_budget();
   EXPECT_GT(sim.diagnostics().surface_energy, 0.5 * e0);  // the surface energy is most of it
   Real worst = 0;
   for (int step = 0; step < static_cast<int>(std::lround(2e-3 / dt)); ++step) {
     sim.step(dt);
-    worst = std::max(worst, std::abs(sim.diagnostics().total_energy() - e0));
+    worst = std::max(worst, std::abs(sim.diagnostics().energy_budget() - e0));
   }
+  if (dissipated) *dissipated = sim.diagnostics().viscous_dissipation / e0;
   return worst / e0;
 }
 
@@ -264,6 +267,21 @@ TEST(VariationalSurfaceEnergy, TotalEnergyErrorIsSecondOrderInDt) {
     EXPECT_NEAR(order23, 2.0, 0.25);
     EXPECT_GT(e3, 1e-10);
   }
+}
+
+// With Morris viscosity mu = 0.05 (the §6.1 scene's) the energy lost equals the viscous dissipation to
+// the same order: the budget E + D errs by O(dt^2) (orders within 0.25 of 2, as above), far below D.
+TEST(VariationalSurfaceEnergy, EnergyLostEqualsViscousDissipationToSecondOrder) {
+  Real d3 = 0;
+  const Real e1 = max_energy_error(1e-4, 0, 0.05), e2 = max_energy_error(5e-5, 0, 0.05),
+             e3 = max_energy_error(2.5e-5, 0, 0.05, &d3);
+  const Real order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
+  std::printf("variational, mu 0.05: D/E0 = %.3e; max |E + D - E0|/E0 = %.3e, %.3e, %.3e; observed orders %.3f, %.3f\n", d3,
+              e1, e2, e3, order12, order23);
+  EXPECT_GT(d3, 100 * e1);
+  EXPECT_NEAR(order12, 2.0, 0.25);
+  EXPECT_NEAR(order23, 2.0, 0.25);
+  EXPECT_GT(e3, 1e-10);
 }
 
 // No interface, no energy: the regularised delta is 0 at n = 0, so a one-colour box has E_s = 0 exactly.

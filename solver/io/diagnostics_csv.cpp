@@ -12,7 +12,7 @@ DiagnosticsCsv::DiagnosticsCsv(const std::filesystem::path& path) : path_(path),
   if (!file_) throw std::runtime_error("cannot create " + path.string());
   write(
       "step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,"
-      "compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy\n");
+      "compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy,viscous_dissipation\n");
   flush();
 }
 
@@ -34,10 +34,10 @@ DiagnosticsCsv::~DiagnosticsCsv() {
 
 void DiagnosticsCsv::append(Index step, Real t, Real dt, const Diagnostics& d) {
   char row[512];
-  std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+  std::snprintf(row, sizeof row, "%lld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                 static_cast<long long>(step), t, dt, d.kinetic_energy, d.momentum[0], d.momentum[1], d.momentum[2],
                 d.angular_momentum_z, d.mass, d.max_speed, d.compressional_energy, d.thermal_energy, d.surface_energy,
-                d.potential_energy, d.total_energy());
+                d.potential_energy, d.total_energy(), d.viscous_dissipation);
   write(row);
 }
 

@@ -2,7 +2,8 @@
 // diagnostics.csv: one row per diagnostics step, columns
 // step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,
 // compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy (= kinetic +
-// compressional + surface + potential), every value
+// compressional + surface + potential),viscous_dissipation (the kinetic energy viscosity has taken since
+// t = 0: total_energy + viscous_dissipation is the energy budget), every value
 // printed to round-trip precision. A write that fails is cut back to the last whole row
 // before the error is thrown, so the file never ends in a partial row.
 #include <cstdint>

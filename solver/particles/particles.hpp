@@ -25,6 +25,9 @@ struct Particles : NamedArrays<Particles<Dim>> {
   std::vector<std::int32_t> phase;    // index into the scene's [[phase]] list
   std::vector<Index> id;              // original id (order of generation or of the CSV file)
   std::vector<Real> internal_energy;  // thermal energy per unit mass: empty unless evolved
+  // Kinetic energy the viscous force has taken from the particle since t = 0 (the work of its part of
+  // each velocity update, run/simulation.hpp): empty without a viscosity model.
+  std::vector<Real> viscous_dissipation;
 
   // Start-of-step copies kept by a multi-stage integrator (empty otherwise); reordered with
   // the rest because a multi-stage step re-sorts between its stages.
@@ -60,7 +63,7 @@ struct Particles : NamedArrays<Particles<Dim>> {
   static void visit_arrays(Self& p, Fn& fn) {
     fn("position", p.position); fn("velocity", p.velocity); fn("mass", p.mass); fn("density", p.density);
     fn("pressure", p.pressure); fn("color", p.color); fn("phase", p.phase); fn("id", p.id);
-    fn("internal_energy", p.internal_energy); fn("position0", p.position0); fn("velocity0", p.velocity0);
+    fn("internal_energy", p.internal_energy); fn("viscous_dissipation", p.viscous_dissipation); fn("position0", p.position0); fn("velocity0", p.velocity0);
     fn("density0", p.density0); fn("internal_energy0", p.internal_energy0); fn("neighbour_origin", p.neighbour_origin);
   }
 };

@@ -25,6 +25,7 @@ namespace sphst {
 template <int Dim>
 struct Rates : NamedArrays<Rates<Dim>> {
   std::vector<Vec<Dim>> acceleration;
+  std::vector<Vec<Dim>> viscous_acceleration;  // a viscosity model only: its part of `acceleration`, for the energy budget
   std::vector<Real> density_rate;       // continuity density only
   std::vector<Vec<Dim>> xsph_velocity;  // XSPH only: added to v when moving particles
   std::vector<Vec<Dim>> shifting_velocity;  // particle shifting only: added to v when moving particles
@@ -38,7 +39,7 @@ struct Rates : NamedArrays<Rates<Dim>> {
   // Every per-particle array, the interface geometry's included: see NamedArrays.
   template <class Self, class Fn>
   static void visit_arrays(Self& r, Fn& fn) {
-    fn("acceleration", r.acceleration); fn("density_rate", r.density_rate); fn("xsph_velocity", r.xsph_velocity);
+    fn("acceleration", r.acceleration); fn("viscous_acceleration", r.viscous_acceleration); fn("density_rate", r.density_rate); fn("xsph_velocity", r.xsph_velocity);
     fn("shifting_velocity", r.shifting_velocity); fn("energy_rate", r.energy_rate);
     fn("force_pressure", r.force_pressure);
     r.interface.for_each_array([&](const char* name, auto& array) { fn((std::string("interface.") + name).c_str(), array); });

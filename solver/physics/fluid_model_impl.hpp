@@ -46,7 +46,7 @@ void force_sweep(const Kernel& kernel, const Neighbours& neighbours, const Force
     const Real rho_a = p.density[sa], p_a = in.pressure[sa], m_a = p.mass[sa], V_a = m_a / rho_a;
     const Real mu_a = in.mu[static_cast<std::size_t>(p.phase[sa])];
     const Real c_a = in.c[static_cast<std::size_t>(p.phase[sa])];
-    Vec<Dim> acc = Vec<Dim>::Zero();
+    Vec<Dim> acc = Vec<Dim>::Zero(), acc_viscous = Vec<Dim>::Zero();  // acc includes acc_viscous (summed pair by pair)
     Real drho = 0;
     for_each_kernel_pair(neighbours, positions, kernel, a, [&](Index b, const KernelPair<Kernel>& k) {
       if (b == a) return;
@@ -64,15 +64,21 @@ void force_sweep(const Kernel& kernel, const Neighbours& neighbours, const Force
         const Vec<Dim> v_ab = v_a - p.velocity[sb];
         const auto phase_b = static_cast<std::size_t>(p.phase[sb]);
         const Real r2 = r_ab.squaredNorm();
-        if constexpr (V == ViscosityModel::morris)
-          acc += morris_viscosity_term<Dim>(m_b, mu_a, in.mu[phase_b], rho_a, rho_b, r_ab, r2, grad_W, v_ab, eta2);
-        if constexpr (V == ViscosityModel::artificial)
-          acc += artificial_viscosity_term<Dim>(m_b, in.alpha, in.h, 0.5 * (c_a + in.c[phase_b]), 0.5 * (rho_a + rho_b),
-                                                r_ab, r2, v_ab, grad_W);
+        if constexpr (V != ViscosityModel::none) {
+          Vec<Dim> viscous;
+          if constexpr (V == ViscosityModel::morris)
+            viscous = morris_viscosity_term<Dim>(m_b, mu_a, in.mu[phase_b], rho_a, rho_b, r_ab, r2, grad_W, v_ab, eta2);
+          else
+            viscous = artificial_viscosity_term<Dim>(m_b, in.alpha, in.h, 0.5 * (c_a + in.c[phase_b]), 0.5 * (rho_a + rho_b),
+                                                     r_ab, r2, v_ab, grad_W);
+          acc += viscous;
+          acc_viscous += viscous;
+        }
         if constexpr (Continuity) drho += continuity_term<Dim>(in.number_density ? m_a : m_b, v_ab, grad_W);
       }
     });
     out.acceleration[sa] = acc;
+    if constexpr (V != ViscosityModel::none) out.viscous_acceleration[sa] = acc_viscous;
     if constexpr (Continuity) out.density_rate[sa] = drho;
   });
 }
@@ -203,6 +209,10 @@ template <int Dim>
 void FluidModel<Dim>::allocate(Particles<Dim>& p, Rates<Dim>& rates) const {
   const auto n = static_cast<std::size_t>(p.size());
   rates.acceleration.assign(n, Vec<Dim>::Zero());
+  if (scene_.physics.viscosity != ViscosityModel::none) {
+    rates.viscous_acceleration.assign(n, Vec<Dim>::Zero());
+    if (p.viscous_dissipation.empty()) p.viscous_dissipation.assign(n, 0);
+  }
   if (scene_.physics.density == DensityForm::continuity) rates.density_rate.assign(n, 0);
   if (scene_.physics.xsph > 0) rates.xsph_velocity.assign(n, Vec<Dim>::Zero());
   if (scene_.physics.shifting > 0) rates.shifting_velocity.assign(n, Vec<Dim>::Zero());

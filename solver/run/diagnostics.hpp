@@ -22,7 +22,11 @@ struct Diagnostics {
   Real thermal_energy = 0;        // sum m u_thermal (0 unless the thermal energy equation is on)
   Real surface_energy = 0;        // sigma sum V delta_s (0 without surface tension)
   Real potential_energy = 0;      // -sum m g . x (0 without gravity)
+  Real viscous_dissipation = 0;   // kinetic energy the viscous force has taken since t = 0 (0 without viscosity)
   Real total_energy() const { return kinetic_energy + compressional_energy + surface_energy + potential_energy; }
+  // What an energy-conserving discretisation keeps constant (to the integrator's order): the total
+  // energy plus what viscosity has dissipated.
+  Real energy_budget() const { return total_energy() + viscous_dissipation; }
 };
 
 template <int Dim>

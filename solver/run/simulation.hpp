@@ -87,6 +87,8 @@ class Simulation {
     if (!particles_.internal_energy.empty())
       for (Index a = 0; a < particles_.owned; ++a)
         d.thermal_energy += particles_.mass[static_cast<std::size_t>(a)] * particles_.internal_energy[static_cast<std::size_t>(a)];
+    if (!particles_.viscous_dissipation.empty())
+      for (Index a = 0; a < particles_.owned; ++a) d.viscous_dissipation += particles_.viscous_dissipation[static_cast<std::size_t>(a)];
     return d;
   }
 
@@ -218,7 +220,7 @@ class Simulation {
     timers_.time("integration", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
-        p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
+        kick_velocity(s, p.velocity[s], 0.5 * dt);
         if (continuity) {
           p.density0[s] = p.density[s] + 0.5 * dt * rates_.density_rate[s];
           p.density[s] = p.density0[s] + 0.5 * dt * rates_.density_rate[s];
@@ -231,7 +233,7 @@ class Simulation {
     timers_.time("integration", [&] {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
-        p.velocity[s] += 0.5 * dt * rates_.acceleration[s];
+        kick_velocity(s, p.velocity[s], 0.5 * dt);
         if (continuity) p.density[s] = p.density0[s] + 0.5 * dt * rates_.density_rate[s];
         if (!p.internal_energy.empty()) p.internal_energy[s] += 0.5 * dt * rates_.energy_rate[s];
       });
@@ -266,12 +268,23 @@ class Simulation {
       for_each_owned_particle(p.owned, [&](Index a) {
         const auto s = static_cast<std::size_t>(a);
         p.position[s] = p.position0[s] + dt * moving_velocity(s);
-        p.velocity[s] = p.velocity0[s] + dt * rates_.acceleration[s];
+        p.velocity[s] = p.velocity0[s];
+        kick_velocity(s, p.velocity[s], dt);
         if (continuity) p.density[s] = p.density0[s] + dt * rates_.density_rate[s];
         if (thermal) p.internal_energy[s] = p.internal_energy0[s] + dt * rates_.energy_rate[s];
       });
     });
     evaluate();
+  }
+
+  // v += dt_kick a with the current rates, and the kinetic energy the viscous part of that update takes
+  // added to the particle's dissipation: -m (v + dv/2) . dt_kick a_viscous, the exact split of the
+  // kinetic-energy change m (v + dv/2) . dv between the force's parts (docs/formulation.md §2).
+  void kick_velocity(std::size_t s, Vec<Dim>& v, Real dt_kick) {
+    const Vec<Dim> dv = dt_kick * rates_.acceleration[s];
+    if (!rates_.viscous_acceleration.empty())
+      particles_.viscous_dissipation[s] -= particles_.mass[s] * (v + Real(0.5) * dv).dot(dt_kick * rates_.viscous_acceleration[s]);
+    v += dv;
   }
 
   // The velocity particles move with: v, plus the XSPH correction (R 2.21) and the

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   std::string header;
   const auto rows = read_csv(dir + "/diagnostics.csv", header);
   check(header == "step,t,dt,kinetic_energy,momentum_x,momentum_y,momentum_z,angular_momentum_z,mass,max_speed,"
-                  "compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy",
+                  "compressional_energy,thermal_energy,surface_energy,potential_energy,total_energy,viscous_dissipation",
         "diagnostics.csv header");
   check(static_cast<long long>(rows.size()) == steps / scene.diagnostics_every + 1 + (steps % scene.diagnostics_every != 0),
         "one diagnostics row per diagnostics step, plus the last");
