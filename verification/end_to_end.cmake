@@ -114,7 +114,7 @@ add_test(NAME e2e.usage.version COMMAND sphst --version)
 set_tests_properties(e2e.usage.version PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION "^sphst [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit ")
 add_test(NAME e2e.usage.models COMMAND sphst models)
 set_tests_properties(e2e.usage.models PROPERTIES LABELS e2e PASS_REGULAR_EXPRESSION
-                     "surface-tension models [^\n]*: csf, stress, singularity_free, variational\nkernels [^\n]*: cubic, quintic, wendland_c2, wendland_c4, gaussian\nnormal forms [^\n]*: raw, difference \\(default difference\\)\ncurvature forms [^\n]*: simple, difference, morris_corrected, adami2010 \\(default morris_corrected\\)")
+                     "surface-tension models [^\n]*: csf, stress, singularity_free, variational, stress_hu_adams\nkernels [^\n]*: cubic, quintic, wendland_c2, wendland_c4, gaussian\nnormal forms [^\n]*: raw, difference \\(default difference\\)\ncurvature forms [^\n]*: simple, difference, morris_corrected, adami2010 \\(default morris_corrected\\)")
 # `sphst fingerprint` prints a line per run and the fingerprint alone as its last line (the runs'
 # coverage and thread independence: test_fingerprint.cpp).
 add_test(NAME e2e.fingerprint COMMAND sphst fingerprint --threads 2)

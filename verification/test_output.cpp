@@ -134,7 +134,7 @@ TEST(Checkpoint, RoundTripIsBitwise) {
   compare(s.particles, back.particles);
   compare(s.rates, back.rates);
   EXPECT_TRUE(all_same);
-  EXPECT_EQ(arrays, 14 + 6 + 7);  // every particle, rate and interface array was compared
+  EXPECT_EQ(arrays, 15 + 7 + 7);  // every particle, rate and interface array was compared
   EXPECT_EQ(back.rates.max_acceleration, s.rates.max_acceleration);
 }
 

@@ -602,7 +602,7 @@ TEST_F(SceneTest, SurfaceTensionKeys) {
                "physics.surface_tension.stabilised", "applies only to model = \"stress\"");
   expect_error(flat_interface + "\n[physics]\nsurface_tension = { model = \"brackbill\", sigma = 1 }\n",
                "physics.surface_tension.model",
-               "expected \"none\" or a registered model (csf, stress, singularity_free, variational), got \"brackbill\"");
+               "expected \"none\" or a registered model (csf, stress, singularity_free, variational, stress_hu_adams), got \"brackbill\"");
   // The variational model is the exact gradient of a surface energy: the truncated Gaussian, whose W jumps at
   // its cutoff, has none (solver/surface_tension/variational_surface_energy.hpp).
   expect_error(replaced(flat_interface, "kernel = \"quintic\"", "kernel = \"gaussian\"") +

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "flow_test_support.hpp"
+#include "interface/geometry_stages.hpp"
 #include "interface/interface_geometry.hpp"
 #include "setup/make_particles.hpp"
 #include "surface_tension/surface_tension.hpp"
@@ -83,13 +84,18 @@ class SurfaceTensionModels : public ::testing::TestWithParam<SurfaceTensionModel
 // (sigma/R times the chord 2R): it catches a wrong sign (-2 sigma) or factor. The tolerance,
 // 15 %, is the discretisation error allowed at R/h >= 11 (the curvature study measures the
 // averaged curvature to a few per cent there); a sign or factor-2 error is off by 100 %.
+// The Hu & Adams (2006) stress sigma |grad c| (I/d - n^ n^) differs from the others' sigma |grad c| (I - n^ n^) by
+// the isotropic -sigma (1 - 1/d) |grad c| I, a pressure confined to the interface (the fluid's pressure balances it
+// there, the Laplace jump between the bulks is unchanged): its flux through the cut at the two crossings removes
+// 2 sigma (1 - 1/d), so its surface force alone on the upper half is 2 sigma / d = sigma in 2D.
 TEST_P(SurfaceTensionModels, UpperHalfOfACircleIsPulledDownBy2Sigma) {
+  const Real expected = GetParam() == SurfaceTensionModel::stress_hu_adams ? -2.0 / 2 : -2.0;
   for (Real radius : {0.2, 0.3}) {
     const Drop drop{radius};
     const Simulation<2> sim = static_drop(drop_scene(GetParam(), 0.01, drop), drop);
     const Vec<2> F = net_force(sim, drop, [](const Vec<2>& r) { return r[1] > 0; });
-    std::printf("R %.2f: F_upper = (%.4f, %.4f), expected (0, -2)\n", radius, F[0], F[1]);
-    EXPECT_NEAR(F[1], -2.0, 0.3) << "R " << radius;
+    std::printf("R %.2f: F_upper = (%.4f, %.4f), expected (0, %.1f)\n", radius, F[0], F[1], expected);
+    EXPECT_NEAR(F[1], expected, 0.15 * std::abs(expected)) << "R " << radius;
     EXPECT_NEAR(F[0], 0.0, 0.3) << "R " << radius;
   }
 }
@@ -112,7 +118,7 @@ TEST_P(SurfaceTensionModels, NetForceOnAClosedInterfaceVanishes) {
     const Simulation<2> sim = static_drop(drop_scene(model, dx, drop), drop);
     const Real F = net_force(sim, drop, [](const Vec<2>&) { return true; }).norm();
     std::printf("dx %.3f: |net force| = %.3e\n", dx, F);
-    if (model == SurfaceTensionModel::stress) {
+    if (surface_tension_model<2>(model).pairwise_antisymmetric) {
       EXPECT_LE(F, eps * static_cast<Real>(sim.particles().owned) * 100 * 2.0);
     } else {
       EXPECT_LE(F, 0.01 * 2.0);
@@ -130,16 +136,52 @@ TEST_P(SurfaceTensionModels, NetForceOnAClosedInterfaceVanishes) {
     squares += (sim.particles().mass[a] * sim.rates().acceleration[a]).squaredNorm();
   std::printf("jittered, dx 0.01: |net force| = %.3e, random-sign scale 4 sqrt(sum |f|^2) = %.3e\n", F,
               4 * std::sqrt(squares));
-  if (model == SurfaceTensionModel::stress) {
+  if (surface_tension_model<2>(model).pairwise_antisymmetric) {
     EXPECT_LE(F, eps * static_cast<Real>(sim.particles().owned) * 100 * 2.0);
   } else {
     EXPECT_LE(F, 4 * std::sqrt(squares));
   }
 }
 
+// The Hu & Adams (2006) colour gradient (1/V_a) sum_b (V_a^2 + V_b^2) c~_ab grad_a W_ab reduces, at equal volumes
+// and densities, to V sum_b c_b grad W_ab + V c_a sum_b grad W_ab, and the second sum vanishes on a uniform
+// periodic lattice: the gradient is then the raw normal of R 4.8 to round-off (a few eps of sum_b V |grad W_ab|
+// per particle), on an off-centre disc (continuity density: rho = rho0 exactly at the start).
+TEST(SurfaceTension, HuAdamsGradientIsTheRawNormalOnAUniformLattice) {
+  const Drop drop{0.23, Vec<2>(0.437, 0.561)};
+  const SceneConfig s = drop_scene(SurfaceTensionModel::stress_hu_adams, 0.02, drop);
+  const Simulation<2> sim = static_drop(s, drop);
+  const auto& p = sim.particles();
+  const InterfaceFields<2>& hu_adams = sim.rates().interface;
+  InterfaceFields<2> raw;
+  raw.resize(p.size());
+  compute_volumes(p, raw);
+  const Kernel<QuinticSpline, 2> kernel(s.h());
+  compute_raw_normals(p, sim.neighbours(), kernel, raw);
+  const Domain<2> domain = make_domain<2>(s);
+  Real worst = 0, largest = 0;
+  int interface = 0;
+  for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
+    Real scale = 0;  // sum_b V_b |grad W_ab|
+    for_each_neighbour_brute_force<2>(static_cast<Index>(a), p.position, domain, sim.model().support(),
+                                      [&](Index b, const Vec<2>& r_ab, Real r2) {
+                                        scale += raw.volume[static_cast<std::size_t>(b)] * kernel.grad(r_ab, std::sqrt(r2)).norm();
+                                      });
+    const Real difference = (hu_adams.normal[a] - raw.normal[a]).norm();
+    worst = std::max(worst, difference / (eps * scale));
+    largest = std::max(largest, raw.normal[a].norm());
+    interface += hu_adams.reliable[a] != 0;
+    EXPECT_LE(difference, 64 * eps * scale) << "particle " << a;
+  }
+  std::printf("Hu & Adams vs raw normal: worst |difference| = %.1f eps sum V |grad W|; max |n| = %.2f, %d reliable\n", worst,
+              largest, interface);
+  EXPECT_GT(largest, 10.0);    // there is an interface (|n| ~ 1/h = 33 on it)
+  EXPECT_GT(interface, 100);
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, SurfaceTensionModels,
                          ::testing::Values(SurfaceTensionModel::csf, SurfaceTensionModel::stress,
-                                           SurfaceTensionModel::singularity_free),
+                                           SurfaceTensionModel::singularity_free, SurfaceTensionModel::stress_hu_adams),
                          [](const auto& info) { return std::string(surface_tension_model<2>(info.param).name); });
 
 // The built-in constants of scene/physics_config.hpp are the registry's first entries, in order;
@@ -158,6 +200,9 @@ TEST(SurfaceTensionRegistry, BuiltInModelsAreRegisteredUnderTheirNames) {
   EXPECT_NE(surface_tension_model<3>(SurfaceTensionModel::variational).compute_geometry, nullptr);
   EXPECT_EQ(surface_tension_model<3>(SurfaceTensionModel::csf).compute_geometry, nullptr);
   EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::stress).pairwise_antisymmetric);
+  EXPECT_STREQ(surface_tension_model<2>(SurfaceTensionModel::stress_hu_adams).name, "stress_hu_adams");
+  EXPECT_TRUE(surface_tension_model<2>(SurfaceTensionModel::stress_hu_adams).pairwise_antisymmetric);
+  EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::stress_hu_adams).energy_gradient);
   EXPECT_TRUE(surface_tension_model<3>(SurfaceTensionModel::stress).pairwise_antisymmetric);
   EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::csf).pairwise_antisymmetric);
   EXPECT_FALSE(surface_tension_model<2>(SurfaceTensionModel::singularity_free).pairwise_antisymmetric);
@@ -166,7 +211,7 @@ TEST(SurfaceTensionRegistry, BuiltInModelsAreRegisteredUnderTheirNames) {
     surface_tension_model_named("brackbill");
     FAIL() << "an unknown name was accepted";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("registered: csf, stress, singularity_free, variational"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("registered: csf, stress, singularity_free, variational, stress_hu_adams"), std::string::npos) << error.what();
   }
 }
 

@@ -57,6 +57,7 @@ TEST(SweepsOverBruteForce, ForceSweepAgreesWithTheNeighbourList) {
   for (Rates<2>* r : {&fast, &slow}) {
     r->acceleration.assign(static_cast<std::size_t>(p.size()), Vec<2>::Zero());
     r->density_rate.assign(static_cast<std::size_t>(p.size()), 0);
+    r->viscous_acceleration.assign(static_cast<std::size_t>(p.size()), Vec<2>::Zero());
   }
   using fluid_detail::force_sweep;
   force_sweep<PressureForm::symmetric, ViscosityModel::morris, true>(kernel, sim.neighbours(), in, fast);

@@ -233,7 +233,7 @@ void add_value(ContentHash& hash, const T& value) {
 
 void add_diagnostics(ContentHash& hash, const Diagnostics& d) {
   for (Real x : {d.kinetic_energy, d.momentum[0], d.momentum[1], d.momentum[2], d.angular_momentum_z, d.mass, d.max_speed,
-                 d.compressional_energy, d.thermal_energy, d.surface_energy, d.potential_energy})
+                 d.compressional_energy, d.thermal_energy, d.surface_energy, d.potential_energy, d.viscous_dissipation})
     add_value(hash, x);
   add_value(hash, d.fastest_particle);
   add_value(hash, d.first_non_finite.value_or(-1));
@@ -290,6 +290,9 @@ std::vector<FingerprintCase> fingerprint_cases() {
   cases.push_back(make_case("rod_variational_quintic", rod_2d,
                             {"physics.surface_tension={model='variational', sigma=1.0}", "physics.pressure='rho2'",
                              "physics.background_pressure=100.0"},
+                            10));
+  cases.push_back(make_case("rod_stress_hu_adams_cubic", rod_2d,
+                            {"discretization.kernel='cubic'", "physics.surface_tension={model='stress_hu_adams', sigma=1.0}"},
                             10));
   cases.push_back(make_case("capillary_wave_wendland_c4", wave_2d,
                             {"interface.curvature='adami2010'", "physics.shifting=1.0"}, 10));

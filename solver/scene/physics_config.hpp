@@ -25,7 +25,7 @@ enum class IntegratorType { pec, verlet };
 // scene names it by its registered name; -1 is "none"). The built-in models, in registry order:
 struct SurfaceTensionModel {
   int index = -1;
-  static const SurfaceTensionModel none, csf, stress, singularity_free, variational;
+  static const SurfaceTensionModel none, csf, stress, singularity_free, variational, stress_hu_adams;
   friend bool operator==(SurfaceTensionModel, SurfaceTensionModel) = default;
 };
 inline constexpr SurfaceTensionModel SurfaceTensionModel::none{-1};
@@ -33,6 +33,7 @@ inline constexpr SurfaceTensionModel SurfaceTensionModel::csf{0};               
 inline constexpr SurfaceTensionModel SurfaceTensionModel::stress{1};            // R 4.19-4.22
 inline constexpr SurfaceTensionModel SurfaceTensionModel::singularity_free{2};  // R 4.23-4.25
 inline constexpr SurfaceTensionModel SurfaceTensionModel::variational{3};       // docs/formulation.md §4
+inline constexpr SurfaceTensionModel SurfaceTensionModel::stress_hu_adams{4};   // Hu & Adams 2006
 
 // One [[physics.surface_tension.pair]] of a scene with three or more phases: the coefficient of
 // the interface between phases i and j.

@@ -7,6 +7,7 @@
 
 #include "surface_tension/csf_morris2000.hpp"
 #include "surface_tension/singularity_free_morris2000.hpp"
+#include "surface_tension/stress_hu_adams2006.hpp"
 #include "surface_tension/stress_lafaurie1994.hpp"
 #include "surface_tension/variational_surface_energy.hpp"
 
@@ -18,7 +19,7 @@ Real capillary_time_step_limit(Real h, Real rho_avg, Real sigma) {
 
 namespace {
 
-// The registry: one line per model (docs/adding_a_surface_tension_model.md). The first four are
+// The registry: one line per model (docs/adding_a_surface_tension_model.md). The first five are
 // the built-in constants of scene/physics_config.hpp, in this order.
 template <int Dim>
 std::span<const SurfaceTensionModelEntry<Dim>> registry() {
@@ -27,6 +28,7 @@ std::span<const SurfaceTensionModelEntry<Dim>> registry() {
       {"stress", add_stress_acceleration<Dim>, nullptr, true},
       {"singularity_free", add_singularity_free_acceleration<Dim>, singularity_free_force_pressure<Dim>},
       {"variational", add_variational_acceleration<Dim>, nullptr, true, compute_variational_geometry<Dim>, true},
+      {"stress_hu_adams", add_hu_adams_stress_acceleration<Dim>, nullptr, true, compute_hu_adams_geometry<Dim>},
   };
   return models;
 }

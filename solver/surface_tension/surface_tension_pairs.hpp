@@ -40,6 +40,29 @@ Vec<Dim> stress_term(Real sigma, Real m_b, const Vec<Dim>& S_a_grad_W, const Vec
   return (sigma * m_b / (rho_a * rho_b)) * (S_a_grad_W + S_b_grad_W);
 }
 
+// Hu & Adams 2006 colour-gradient pair term (JCP 213:844, Eq. 17 as used by Adami et al. 2010 Eq. 14):
+// (V_a^2 + V_b^2) c~_ab grad_a W_ab / V_a, with the density-weighted inter-particle colour
+// c~_ab = (rho_b c_a + rho_a c_b) / (rho_a + rho_b).
+template <int Dim>
+Vec<Dim> hu_adams_color_gradient_term(Real V_a, Real V_b, Real c_a, Real c_b, Real rho_a, Real rho_b, const Vec<Dim>& grad_W) {
+  const Real c_ab = (rho_b * c_a + rho_a * c_b) / (rho_a + rho_b);
+  return ((V_a * V_a + V_b * V_b) * c_ab / V_a) * grad_W;
+}
+
+// The Hu & Adams 2006 surface stress applied to a vector g (Eq. 13): Pi g = |grad c| (g / d - n^ (n^ . g)) in d
+// dimensions (sigma factored out), where the gradient is reliable; 0 elsewhere.
+template <int Dim>
+Vec<Dim> hu_adams_stress_times(Real magnitude, const Vec<Dim>& unit_normal, bool reliable, const Vec<Dim>& g) {
+  return reliable ? Vec<Dim>(magnitude * (g / Real(Dim) - unit_normal * unit_normal.dot(g))) : Vec<Dim>::Zero();
+}
+
+// Hu & Adams 2006 surface-stress acceleration pair term (Eq. 12): (sigma / m_a) (V_a^2 Pi_a + V_b^2 Pi_b) grad_a W_ab,
+// from Pi_a grad_a W_ab and Pi_b grad_a W_ab (hu_adams_stress_times); antisymmetric as a force.
+template <int Dim>
+Vec<Dim> hu_adams_stress_term(Real sigma, Real m_a, Real V_a, Real V_b, const Vec<Dim>& Pi_a_grad_W, const Vec<Dim>& Pi_b_grad_W) {
+  return (sigma / m_a) * (V_a * V_a * Pi_a_grad_W + V_b * V_b * Pi_b_grad_W);
+}
+
 // Singularity-free pressure, Morris 2000 (R 4.24): p* = p - sigma kappa c.
 inline Real singularity_free_pressure(Real p, Real sigma, Real kappa, Real c) { return p - sigma * kappa * c; }
 
