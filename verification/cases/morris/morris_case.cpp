@@ -59,11 +59,16 @@ std::string scene_file(DropCase c) {
 
 }  // namespace
 
+std::string DropCaseConfig::model_name() const {
+  const bool stabilised = drop_case_scene(*this).physics.surface_tension.stabilised;
+  return std::string(surface_tension_model<2>(model).name) + (stabilised ? "_stabilised" : "");
+}
+
 std::string DropCaseConfig::label() const {
   char text[200];
   char hdx_text[32] = "scene";
   if (hdx) std::snprintf(hdx_text, sizeof hdx_text, "%g", *hdx);
-  std::snprintf(text, sizeof text, "%s_%s_%s_hdx%s_n%d", drop_case_name(drop_case), surface_tension_model<2>(model).name,
+  std::snprintf(text, sizeof text, "%s_%s_%s_hdx%s_n%d", drop_case_name(drop_case), model_name().c_str(),
                 kernel ? std::string(kernel_name(*kernel)).c_str() : "scene", hdx_text, particles_across);
   std::string name = text;
   if (mu) {

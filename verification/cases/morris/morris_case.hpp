@@ -59,6 +59,8 @@ struct DropCaseConfig {
   // e.g. "equilibrium_rod_csf_quintic_hdx1.5_n50" ("scene" for a kernel or hdx not given), then
   // "_mu0.05", "_ratio1", "_mass" for a viscosity, density ratio, mass formulation given.
   std::string label() const;
+  // The model's registered name, "stress_stabilised" when the overrides select S* (R 4.22).
+  std::string model_name() const;
 };
 
 

@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
                       Ca, last.equivalent_radius, last.corner_radius,
                       T_D ? std::to_string(*T_D).c_str() : "-", r.wall_seconds);
           std::fflush(stdout);
-          summary << c.label() << ',' << name << ',' << surface_tension_model<2>(model).name << ',' << kernel_name(*c.kernel)
+          summary << c.label() << ',' << name << ',' << c.model_name() << ',' << kernel_name(*c.kernel)
                   << ',' << *c.hdx << ',' << n << ',' << r.dx << ',' << r.mu << ',' << r.sigma << ',' << r.radius << ','
                   << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.particles << ','
                   << r.wall_seconds << ',' << jump << ',' << expected << ',' << late_speed << ','

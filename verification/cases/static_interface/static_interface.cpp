@@ -16,10 +16,14 @@
 
 namespace sphst::surface_tension_cases {
 
+std::string StaticInterfaceConfig::model_name() const {
+  return std::string(surface_tension_model<2>(model).name) + (stabilised ? "_stabilised" : "");
+}
+
 std::string StaticInterfaceConfig::label() const {
   char text[160];
   std::snprintf(text, sizeof text, "%s_hdx%.1f_n%.1f_k%.1f_%s_seed%u", std::string(kernel_name(kernel)).c_str(), hdx,
-                hdx_normal, hdx_curvature, surface_tension_model<2>(model).name, seed);
+                hdx_normal, hdx_curvature, model_name().c_str(), seed);
   std::string name = text;
   const auto add = [&](const char* tag, double value) {  // "_TAG%g" for a remedy that is on (value > 0)
     if (value <= 0) return;
@@ -49,6 +53,7 @@ int StaticInterfaceResult::max_crossed() const {
 StaticInterfaceResult run_static_interface(const StaticInterfaceConfig& config) {
   SceneDocument doc = SceneDocument::load(std::filesystem::path(SPHST_SOURCE_DIR) / "verification/cases/static_interface/static_flat_interface.toml");
   cases::override_surface_tension(doc, config.model, config.sigma);
+  if (config.stabilised) doc.apply_override("physics.surface_tension.stabilised=true");
   cases::override_string(doc, "discretization.kernel", std::string(kernel_name(config.kernel)));
   cases::override_number(doc, "discretization.hdx", config.hdx);
   cases::override_number(doc, "discretization.hdx_normal", config.hdx_normal);

@@ -21,6 +21,7 @@ struct StaticInterfaceConfig {
   KernelType kernel = KernelType::quintic;
   double hdx = 1.5, hdx_normal = 1.5, hdx_curvature = 1.5;
   SurfaceTensionModel model = SurfaceTensionModel::csf;
+  bool stabilised = false;  // the stress form's S* = S - I max(delta) (R 4.22)
   double sigma = 1.0;
   unsigned seed = 1;
   double t_end = 0.5;
@@ -38,6 +39,7 @@ struct StaticInterfaceConfig {
   double relax_mu = 0.05;
   // A surface-tension force in place of the model's (the library API; a test's broken force).
   const SurfaceTensionModelEntry<2>* force = nullptr;
+  std::string model_name() const;  // the model's registered name, "stress_stabilised" for S*
   std::string label() const;  // e.g. "quintic_hdx1.5_n1.5_k1.5_csf_seed1", "..._mu0.01", "..._shift2", "..._rho2_pb66.7_relax1"
 };
 

@@ -1,6 +1,7 @@
 // The static-interface KE study (docs/formulation.md §6.1; issue: surface tension):
 //   static_interface_study OUT_DIR [--quick] [--kernel NAME] [--model NAME] [--seed N] [--base-h] [--stages LIST]
 //                          [--mu MU] [--shifting A] [--pressure FORM] [--background-pressure PB] [--relax T] [--t-end T]
+//                          [--stabilised]
 // sweeps kernel x (hdx, per-stage hdx) x model x seed, writes OUT_DIR/static_interface_summary.csv
 // (one row per configuration), OUT_DIR/static_interface_series.csv (the recorded samples) and
 // OUT_DIR/provenance.json (reports/SCHEMA.md).
@@ -12,7 +13,8 @@
 // --background-pressure: the pressure form and a background pressure p_b (what the variational model
 // needs: docs/formulation.md §4), added to every configuration; --relax T: start each run from the
 // arrangement its scene relaxes to from rest with Morris viscosity 0.05 by t = T (not the lattice);
-// --t-end: the end time.
+// --t-end: the end time. --stabilised: the stress form's S* (R 4.22; with --model stress), named
+// "stress_stabilised" in the tables.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,7 @@ using namespace sphst::surface_tension_cases;
 int main(int argc, char** argv) {
   CLI::App app{"The static-interface KE study (the comment atop study_main.cpp)"};
   std::filesystem::path out;
-  bool quick = false, base_h = false;
+  bool quick = false, base_h = false, stabilised = false;
   std::string only_stages, only_kernel;
   double mu = 0, shifting = 0, background_pressure = 0, t_end = 0, relax = 0;
   std::string pressure;
@@ -53,9 +55,14 @@ int main(int argc, char** argv) {
       ->check(sphst::cli::number_above(0, true));
   app.add_option("--relax", relax, "start from the arrangement relaxed from rest with mu = 0.05 to this time")
       ->check(sphst::cli::number_above(0));
+  app.add_flag("--stabilised", stabilised, "the stress form's S* (R 4.22; needs --model stress)");
   app.add_option("--t-end", t_end, "end time (default 0.5, 0.2 with --quick)")->check(sphst::cli::number_above(0));
   if (const int code = cli::parse(app, argc, argv); code >= 0) return code;
   const std::vector<SurfaceTensionModel> models = cases::models_named(model_names);
+  if (stabilised && models != std::vector<SurfaceTensionModel>{SurfaceTensionModel::stress}) {
+    std::fprintf(stderr, "static_interface_study: --stabilised applies only to --model stress\n");
+    return 2;
+  }
   struct Stages { double hdx, normal, curvature; };
   std::vector<KernelType> kernels = {KernelType::quintic, KernelType::cubic};
   std::vector<Stages> stages = {{1.5, 1.5, 1.5}, {1.0, 1.0, 1.0}};
@@ -105,6 +112,7 @@ int main(int argc, char** argv) {
           c.hdx_normal = s.normal;
           c.hdx_curvature = s.curvature;
           c.model = model;
+          c.stabilised = stabilised;
           c.seed = seed;
           if (quick) c.t_end = 0.2;
           if (t_end > 0) c.t_end = t_end;
@@ -120,7 +128,7 @@ int main(int argc, char** argv) {
                       r.max_crossed(), last.max_speed_over_capillary, last.thickness, r.wall_seconds);
           std::fflush(stdout);
           summary << c.label() << ',' << kernel_name(kernel) << ',' << s.hdx << ',' << s.normal << ',' << s.curvature << ','
-                  << surface_tension_model<2>(model).name << ',' << seed << ',' << mu << ',' << shifting << ','
+                  << c.model_name() << ',' << seed << ',' << mu << ',' << shifting << ','
                   << (pressure.empty() ? "symmetric" : pressure) << ',' << background_pressure << ',' << relax << ',' << (r.blown_up ? "blown_up" : "ok") << ',' << last.t << ',' << r.steps << ',' << r.wall_seconds << ','
                   << r.log10_ke_growth() << ',' << r.max_log10_ke_growth() << ',' << r.log10_ke_growth_at_gate << ',' << r.max_crossed() << ','
                   << last.max_speed_over_capillary << ',' << last.thickness << '\n';
