@@ -20,6 +20,7 @@ def finish(fig, path, axes=(), dpi=120, legend_size=8, layout_rect=None, **save)
 
 # What a figure calls a model, kernel or form (its scene name otherwise: tables keep the scene names).
 DISPLAY_NAMES = {"csf": "CSF", "stress": "stress tensor", "singularity_free": "singularity-free",
+                 "stress_stabilised": "stress tensor S*", "stress_hu_adams": "Hu & Adams stress", "variational": "variational",
                  "cubic": "cubic spline", "quintic": "quintic spline", "wendland_c2": "Wendland C2",
                  "wendland_c4": "Wendland C4", "gaussian": "Gaussian", "morris_corrected": "Morris corrected",
                  "adami2010": "Adami 2010", "fixed_hdx": "fixed h/dx", "fixed_h": "fixed h"}

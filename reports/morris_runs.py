@@ -13,7 +13,7 @@ import numpy as np
 from study_io import open_table, table_path
 
 
-MODELS = ("csf", "stress", "singularity_free")
+MODELS = ("csf", "stress", "singularity_free", "stress_stabilised", "stress_hu_adams", "variational")
 STATUSES = ("ok", "blown_up")
 CASES = ("equilibrium_rod", "square_droplet", "oscillating_rod")  # morris_study's cases and table names
 SPHERE_CASES = ("static_sphere", "oscillating_sphere")  # its 3D cases (docs/formulation.md §6.8; verification/cases/sphere_3d/section.py)

@@ -17,7 +17,7 @@ from figures import display_name, finish, plt  # noqa: E402
 from study_io import open_table, read_record, read_rows  # noqa: E402
 from report_layout import table_head  # noqa: E402
 
-MODELS = ("csf", "stress", "singularity_free", "variational")
+MODELS = ("csf", "stress", "stress_stabilised", "stress_hu_adams", "singularity_free", "variational")
 
 
 def configuration(row):
