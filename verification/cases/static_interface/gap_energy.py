@@ -62,7 +62,7 @@ def energy(gap, form):
 
 def main():
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(["git", "status", "--porcelain"], capture_output=True, text=True).stdout.strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True).stdout.strip()
     print(f"# verification/cases/static_interface/gap_energy.py at commit {commit}{'-dirty' if dirty else ''}, "
           f"{datetime.datetime.utcnow():%Y-%m-%dT%H:%MZ}, numpy {np.__version__}")
     print("# E_s / sigma L of a flat lattice interface (quintic hdx 1.5, dx 0.02) against a gap g between the phases")
