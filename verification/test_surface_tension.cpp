@@ -143,6 +143,50 @@ TEST_P(SurfaceTensionModels, NetForceOnAClosedInterfaceVanishes) {
   }
 }
 
+// The stabilised stress S* = S - I max(delta) (R 4.22) adds the uniform isotropic stress -sigma max(delta) I, whose
+// discrete divergence -2 sigma max(delta) sum_b m_b / (rho_a rho_b) grad_a W_ab vanishes on a uniform lattice at rest:
+// there S* and S give the same acceleration to round-off (the rounding of a sum of n terms: at most n eps of
+// sigma max(delta) sum_b m_b/(rho_a rho_b) |grad_a W_ab|, n the particle's neighbours), while the offset itself is large (max(delta) ~ 1/h). So the half-circle force
+// (-2 sigma: the uniform part's fluxes through the two cuts of the periodic box cancel) and the net force (round-off,
+// pairwise antisymmetric) hold for S* as for S; on a disordered arrangement the offset is a real positive pressure.
+TEST(SurfaceTension, StabilisedStressEqualsTheStressOnAUniformLatticeAtRest) {
+  const Drop drop{0.23, Vec<2>(0.437, 0.561)};
+  SceneConfig plain = drop_scene(SurfaceTensionModel::stress, 0.01, drop), stabilised = plain;
+  stabilised.physics.surface_tension.stabilised = true;
+  const Simulation<2> S = static_drop(plain, drop), S_star = static_drop(stabilised, drop);
+  const auto& p = S_star.particles();
+  const Domain<2> domain = make_domain<2>(stabilised);
+  const Kernel<QuinticSpline, 2> kernel(stabilised.h());
+  Real offset = 0;
+  for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a)
+    offset = std::max(offset, S_star.rates().interface.normal_magnitude[a]);
+  Real worst = 0, net = 0;
+  Vec<2> F = Vec<2>::Zero();
+  for (std::size_t a = 0; a < static_cast<std::size_t>(p.owned); ++a) {
+    Real scale = 0;  // sigma offset sum_b m_b / (rho_a rho_b) |grad_a W_ab|
+    Index neighbours = 0;
+    for_each_neighbour_brute_force<2>(static_cast<Index>(a), p.position, domain, S_star.model().support(),
+                                      [&](Index b, const Vec<2>& r_ab, Real r2) {
+                                        const auto sb = static_cast<std::size_t>(b);
+                                        scale += offset * p.mass[sb] / (p.density[a] * p.density[sb]) *
+                                                 kernel.grad(r_ab, std::sqrt(r2)).norm();
+                                        ++neighbours;
+                                      });
+    const Real difference = (S_star.rates().acceleration[a] - S.rates().acceleration[a]).norm();
+    worst = std::max(worst, difference / (eps * scale));
+    EXPECT_LE(difference, static_cast<Real>(neighbours) * eps * scale) << "particle " << a;
+    F += p.mass[a] * S_star.rates().acceleration[a];
+    net += (p.mass[a] * S_star.rates().acceleration[a]).norm();
+  }
+  const Vec<2> upper = net_force(S_star, drop, [](const Vec<2>& r) { return r[1] > 0; });
+  std::printf("S* vs S: offset max delta = %.1f (1/h = %.1f), worst |difference| = %.1f eps of its scale; net force %.2e; "
+              "upper half (%.4f, %.4f)\n", offset, 1 / stabilised.h(), worst, F.norm(), upper[0], upper[1]);
+  EXPECT_GT(offset * stabilised.h(), 0.3);  // the offset is not small: the identity is not trivial
+  EXPECT_LE(F.norm(), eps * static_cast<Real>(p.owned) * 100 * 2.0);
+  EXPECT_NEAR(upper[1], -2.0, 0.3);
+  EXPECT_NEAR(upper[0], 0.0, 0.3);
+}
+
 // The Hu & Adams (2006) colour gradient (1/V_a) sum_b (V_a^2 + V_b^2) c~_ab grad_a W_ab reduces, at equal volumes
 // and densities, to V sum_b c_b grad W_ab + V c_a sum_b grad W_ab, and the second sum vanishes on a uniform
 // periodic lattice: the gradient is then the raw normal of R 4.8 to round-off (a few eps of sum_b V |grad W_ab|
