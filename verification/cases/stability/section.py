@@ -348,15 +348,19 @@ def figure(rows, series, path):
 
 def section(out, folders):
     """The section from the study folders (reports/cases.py: the one signature of every case's section): the map of
-    the first complete stability_study result, and its figure OUT/stability_map.png."""
+    the complete stability_study results together (a later folder's cell of an axis and label replacing an earlier
+    one's: e.g. the models run apart; the base case is a cell of every axis), and its figure OUT/stability_map.png."""
     complete = [pathlib.Path(d) for d in folders if (read_record(d) or {}).get("status") == "complete"
                 and table_path(pathlib.Path(d) / "stability_map.csv")]
     if not complete:
         return "## Stability at the extremes\n\nNo complete stability_study result.\n"
-    rows = read_rows(complete[0] / "stability_map.csv")
+    by_label, series = {}, {}
+    for folder in complete:
+        by_label.update(((r["axis"], r["label"]), r) for r in read_rows(folder / "stability_map.csv"))
+        series.update(read_series(folder))
+    rows = list(by_label.values())
     if not rows:
         return f"## Stability at the extremes\n\n{complete[0]}/stability_map.csv has no rows.\n"
-    series = read_series(complete[0])
     rows = with_jump_errors(rows, series)
     figure(rows, series, out / "stability_map.png")
     return "\n".join(map_section(rows, read_record(complete[0]))) + "\n"
