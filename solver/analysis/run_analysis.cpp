@@ -42,6 +42,7 @@ std::optional<EnergyBudget> read_energy(const std::filesystem::path& csv) {
   e.final_total = value(last, "total_energy");
   e.final_kinetic = value(last, "kinetic_energy");
   e.final_surface = value(last, "surface_energy");
+  if (column.count("viscous_dissipation")) e.final_dissipation = value(last, "viscous_dissipation");
   return e;
 }
 
@@ -124,7 +125,8 @@ void write_run_analysis(const std::filesystem::path& dir, const RunAnalysis& a) 
   }
   if (a.energy)
     j["energy"] = {{"initial_total", a.energy->initial_total}, {"final_total", a.energy->final_total},
-                   {"final_kinetic", a.energy->final_kinetic}, {"final_surface", a.energy->final_surface}};
+                   {"final_kinetic", a.energy->final_kinetic}, {"final_surface", a.energy->final_surface},
+                   {"final_dissipation", a.energy->final_dissipation}};
   std::ostringstream csv;
   csv.precision(17);
   csv << "t,pressure_jump,deformation,equivalent_radius,max_speed\n";

@@ -16,6 +16,7 @@ namespace sphst::analysis {
 struct EnergyBudget {
   double initial_total = 0, final_total = 0;  // kinetic + compressional + surface + potential (diagnostics.csv)
   double final_kinetic = 0, final_surface = 0;
+  double final_dissipation = 0;  // the viscous dissipation D at the end (0 without viscosity or in an older file)
 };
 
 struct RunAnalysis {

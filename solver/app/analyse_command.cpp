@@ -33,10 +33,15 @@ void print(const std::string& dir, const analysis::RunAnalysis& a) {
   }
   std::printf("  largest speed over t >= %.4g: %.4g; capillary number mu |v|max / sigma: %.3g\n", a.t_from,
               a.max_speed_late, a.capillary_number);
-  if (a.energy)
+  if (a.energy) {
+    const analysis::EnergyBudget& e = *a.energy;
     std::printf("  energy (kinetic + compressional + surface + potential): %.6g -> %.6g (%+.3g %%); final kinetic %.3g\n",
-                a.energy->initial_total, a.energy->final_total,
-                100 * (a.energy->final_total / a.energy->initial_total - 1), a.energy->final_kinetic);
+                e.initial_total, e.final_total, 100 * (e.final_total / e.initial_total - 1), e.final_kinetic);
+    if (e.final_dissipation != 0)
+      std::printf("  viscous dissipation D: %.6g; budget energy + D: %+.3g %% (the energy the discretisation created or "
+                  "destroyed: docs/formulation.md §2)\n",
+                  e.final_dissipation, 100 * ((e.final_total + e.final_dissipation) / e.initial_total - 1));
+  }
 }
 
 }  // namespace
