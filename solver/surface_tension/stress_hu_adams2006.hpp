@@ -17,6 +17,7 @@
 #include "physics/evaluation_context.hpp"
 #include "physics/sweep.hpp"
 #include "scene/scene_config.hpp"
+#include "surface_tension/stress_divergence.hpp"
 #include "surface_tension/surface_tension.hpp"
 #include "surface_tension/surface_tension_pairs.hpp"
 
@@ -55,17 +56,9 @@ void add_hu_adams_stress_acceleration(const SurfaceTensionInputs<Dim, Neighbours
   auto stress_times = [&](std::size_t s, const Vec<Dim>& grad_W) {  // Pi_s grad_W / sigma
     return hu_adams_stress_times<Dim>(g.normal_magnitude[s], g.unit_normal[s], g.reliable[s] != 0, grad_W);
   };
-  with_stage_kernel<Dim>(in.context, in.context.curvature, [&](const auto& kernel) {
-    gather(
-        in.neighbours, kernel, std::span<const Vec<Dim>>(p.position), p.owned, Vec<Dim>::Zero().eval(),
-        [&](Vec<Dim>& sum, Index a, Index b, const auto& k) {
-          if (a == b) return;
-          const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-          const Vec<Dim> grad_W = k.grad();
-          sum += hu_adams_stress_term<Dim>(in.sigma, p.mass[sa], g.volume[sa], g.volume[sb], stress_times(sa, grad_W),
-                                           stress_times(sb, grad_W));
-        },
-        [&](Index a, const Vec<Dim>& sum) { acceleration[static_cast<std::size_t>(a)] += sum; });
+  add_stress_divergence(in, acceleration, [&](std::size_t sa, std::size_t sb, const Vec<Dim>& grad_W) {
+    return hu_adams_stress_term<Dim>(in.sigma, p.mass[sa], g.volume[sa], g.volume[sb], stress_times(sa, grad_W),
+                                     stress_times(sb, grad_W));
   });
 }
 
